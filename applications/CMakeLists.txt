@@ -1,0 +1,16 @@
+# One folder per application, each a short main over libsph.
+function(sph_application name dir)
+  file(GLOB appSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.C)
+  set_source_files_properties(${appSources} PROPERTIES LANGUAGE CXX)
+  add_executable(${name} ${appSources})
+  target_link_libraries(${name} PRIVATE sph Boost::program_options)
+endfunction()
+
+sph_application(sphSolve solvers/sphSolve)
+sph_application(sphMakeCase utilities/sphMakeCase)
+sph_application(sphBenchmark utilities/sphBenchmark)
+foreach(optional sphSurface sphError)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/utilities/${optional})
+    sph_application(${optional} utilities/${optional})
+  endif()
+endforeach()

@@ -1,0 +1,76 @@
+// The CPU backend: plain host arrays and OpenMP loops. The generic engine (solver/EngineImpl.H) is
+// written against this small interface; backends/CudaBackend.cuh provides the same on the device.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace sph {
+
+struct HostBackend {
+    static constexpr const char* name = "cpu";
+
+    template <class T>
+    class Array {
+    public:
+        void resize(std::size_t n) { data_.resize(n); }
+        std::size_t size() const { return data_.size(); }
+        T* data() { return data_.data(); }
+        const T* data() const { return data_.data(); }
+        void swap(Array& other) { data_.swap(other.data_); }
+        std::size_t bytes() const { return data_.size() * sizeof(T); }
+    private:
+        std::vector<T> data_;
+    };
+
+    // The particle loop. Static chunks of the cell-sorted order keep each thread on neighbouring memory;
+    // dynamic scheduling evens out the cost difference between free-surface and interior particles.
+    template <class F>
+    static void forEach(int n, const F& f) {
+#pragma omp parallel for schedule(dynamic, 256)
+        for (int i = 0; i < n; ++i) f(i);
+    }
+
+    // Two maxima at once of f(i) -> (a, b), over i < n (0 for n = 0).
+    template <class Real, class F>
+    static void max2(int n, const F& f, Real& maxA, Real& maxB) {
+        Real a = Real(0), b = Real(0);
+#pragma omp parallel for reduction(max : a, b) schedule(static)
+        for (int i = 0; i < n; ++i) {
+            Real ai, bi;
+            f(i, ai, bi);
+            a = std::max(a, ai);
+            b = std::max(b, bi);
+        }
+        maxA = a;
+        maxB = b;
+    }
+
+    // Stable counting sort by key in [0, nKeys): order[k] is the k-th particle in key order (ties in
+    // index order), cellStart[c] the first sorted position of key c, cellStart[nKeys] = n. Serial and
+    // O(n + nKeys): a few percent of a step even at a million particles.
+    static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart) {
+        order.resize(n);
+        cellStart.resize(std::size_t(nKeys) + 1);
+        int* start = cellStart.data();
+        std::fill(start, start + nKeys + 1, 0);
+        for (int i = 0; i < n; ++i) ++start[key[i] + 1];
+        for (int c = 0; c < nKeys; ++c) start[c + 1] += start[c];
+        std::vector<int> next(start, start + nKeys);
+        int* o = order.data();
+        for (int i = 0; i < n; ++i) o[next[key[i]]++] = i;
+    }
+
+    template <class T>
+    static void upload(Array<T>& a, const std::vector<T>& host) {
+        a.resize(host.size());
+        std::copy(host.begin(), host.end(), a.data());
+    }
+    template <class T>
+    static void download(const Array<T>& a, std::vector<T>& host) {
+        host.assign(a.data(), a.data() + a.size());
+    }
+    static std::size_t scratchBytes() { return 0; }
+};
+
+} // namespace sph

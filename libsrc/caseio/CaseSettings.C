@@ -1,0 +1,195 @@
+#include "caseio/CaseSettings.H"
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include "core/FatalError.H"
+#include "dictionary/Dictionary.H"
+#include "eos/Tait.H"
+
+namespace sph {
+
+void readPoint(const Dictionary& dict, const std::string& key, int dimension, double out[3]) {
+    const std::vector<double> v = dict.vector(key, dimension);
+    for (int d = 0; d < 3; ++d) out[d] = d < dimension ? v[d] : 0.0;
+}
+
+ControlSettings readControlDict(const std::string& caseDir) {
+    const Dictionary dict = Dictionary::readFile(caseDir + "/system/controlDict");
+    dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl", "writeInterval",
+                    "maxCFL", "maxDeltaT", "precision", "backend"});
+    ControlSettings c;
+    c.startFrom = dict.word("startFrom", {"startTime", "latestTime"}, "latestTime");
+    c.startTime = dict.scalar("startTime", 0.0);
+    if (dict.found("stopAt")) dict.word("stopAt", {"endTime"});
+    if (dict.found("writeControl")) dict.word("writeControl", {"adjustableRunTime"});
+    c.endTime = dict.scalar("endTime");
+    if (c.endTime < 0) dict.fail("endTime", "must not be negative");
+    c.writeInterval = dict.positiveScalar("writeInterval");
+    c.timeStep.maxCFL = dict.found("maxCFL") ? dict.positiveScalar("maxCFL") : 0.2;
+    if (c.timeStep.maxCFL > 1) dict.fail("maxCFL", "must be at most 1, got " + std::to_string(c.timeStep.maxCFL));
+    c.timeStep.maxDeltaT = dict.found("maxDeltaT") ? dict.positiveScalar("maxDeltaT") : 1e30;
+    c.precisionBytes = dict.word("precision", {"float", "double"}, "double") == "float" ? 4 : 8;
+    c.backend = dict.word("backend", {"auto", "cpu", "cuda"}, "auto");
+    return c;
+}
+
+void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
+    const Dictionary dict = Dictionary::readFile(caseDir + "/constant/fluidProperties");
+    dict.checkKeys({"rho0", "gamma", "speedOfSound", "P0", "backgroundPressure", "gravity"});
+    p.rho0 = dict.positiveScalar("rho0");
+    p.gamma = dict.positiveScalar("gamma");
+    if (dict.found("speedOfSound") == dict.found("P0"))
+        dict.fail(dict.found("P0") ? "P0" : "speedOfSound", "give exactly one of speedOfSound (c0) and P0 (seed Eq. 11)");
+    if (dict.found("speedOfSound")) {
+        const double c0 = dict.positiveScalar("speedOfSound");
+        p.P0 = p.rho0 * c0 * c0 / p.gamma;
+    } else {
+        p.P0 = dict.positiveScalar("P0");
+    }
+    p.chi = dict.scalar("backgroundPressure", 0.0);
+    const std::vector<double> g = dict.scalarList("gravity");
+    if (static_cast<int>(g.size()) != p.dimension)
+        dict.fail("gravity", "expected " + std::to_string(p.dimension) + " components for a " +
+                                 std::to_string(p.dimension) + "D case, got " + std::to_string(g.size()));
+    for (int d = 0; d < 3; ++d) p.gravity[d] = d < p.dimension ? g[d] : 0.0;
+}
+
+void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
+    const Dictionary dict = Dictionary::readFile(caseDir + "/system/sphSchemes");
+    dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "boundary", "repulsiveCoeffs", "integrator"});
+    p.kernel = dict.word("kernel", {"cubicSpline", "wendlandC2"});
+    p.viscosity = dict.word("viscosity", {"artificial", "none"});
+    if (p.viscosity == "artificial") {
+        const Dictionary& coeffs = dict.subDict("artificialCoeffs");
+        coeffs.checkKeys({"tau", "epsilon"});
+        p.tau = coeffs.scalar("tau", 0.01);
+        if (p.tau < 0) coeffs.fail("tau", "must not be negative");
+        p.epsilon = coeffs.scalar("epsilon", 0.01);
+        if (p.epsilon <= 0) coeffs.fail("epsilon", "must be positive");
+    }
+    dict.word("boundary", {"repulsive"});
+    if (dict.found("repulsiveCoeffs")) {
+        const Dictionary& coeffs = dict.subDict("repulsiveCoeffs");
+        coeffs.checkKeys({"coefficient"});
+        p.repulsionCoefficient = coeffs.positiveScalar("coefficient");
+    }
+    dict.word("integrator", {"rungeKutta2"});
+}
+
+void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {
+    const Dictionary dict = Dictionary::readFile(caseDir + "/constant/particleProperties");
+    dict.checkKeys({"dimension", "dp", "h", "mass", "domain", "solidSpacing", "fluidParticles", "solidParticles", "bodies"});
+    p.dimension = static_cast<int>(dict.integer("dimension"));
+    if (p.dimension != 2 && p.dimension != 3) dict.fail("dimension", "expected 2 or 3");
+    p.dp = dict.positiveScalar("dp");
+    p.h = dict.positiveScalar("h");
+    p.mass = dict.positiveScalar("mass");
+    p.solidSpacing = dict.positiveScalar("solidSpacing");
+    const Dictionary& domain = dict.subDict("domain");
+    domain.checkKeys({"min", "max"});
+    readPoint(domain, "min", p.dimension, p.domainMin);
+    readPoint(domain, "max", p.dimension, p.domainMax);
+    p.bodies.clear();
+    if (dict.found("bodies")) {
+        const Dictionary& bodies = dict.subDict("bodies");
+        for (const std::string& name : bodies.keys()) {
+            const Dictionary& b = bodies.subDict(name);
+            b.checkKeys({"motion", "A", "depth", "bottom", "initialHeight"});
+            BodyMotion m;
+            m.name = name;
+            m.law = b.word("motion", {"scottRussell"});
+            m.A = b.scalar("A");
+            m.depth = b.positiveScalar("depth");
+            m.bottom = b.scalar("bottom");
+            m.initialHeight = b.scalar("initialHeight");
+            p.bodies.push_back(m);
+        }
+    }
+}
+
+void writeParticleProperties(const std::string& caseDir, const PhysicsParameters& p, const CaseState& s) {
+    std::ostringstream o;
+    o.precision(17);
+    o << Dictionary::header("constant", "particleProperties");
+    o << "// Generated by sphMakeCase from system/sphMakeCaseDict: edit that and re-run sphMakeCase.\n\n";
+    auto point = [&](const double* x) {
+        std::ostringstream q;
+        q.precision(17);
+        q << "(";
+        for (int d = 0; d < p.dimension; ++d) q << (d ? " " : "") << x[d];
+        return q.str() + ")";
+    };
+    o << "dimension       " << p.dimension << ";\n";
+    o << "dp              " << p.dp << ";\n";
+    o << "h               " << p.h << ";\n";
+    o << "mass            " << p.mass << ";\n";
+    o << "solidSpacing    " << p.solidSpacing << ";\n";
+    o << "fluidParticles  " << s.fluidCount() << ";\n";
+    o << "solidParticles  " << s.solidCount() << ";\n";
+    o << "domain\n{\n    min " << point(p.domainMin) << ";\n    max " << point(p.domainMax) << ";\n}\n";
+    if (!p.bodies.empty()) {
+        o << "bodies\n{\n";
+        for (const BodyMotion& b : p.bodies)
+            o << "    " << b.name << "\n    {\n        motion        " << b.law << ";\n        A             " << b.A
+              << ";\n        depth         " << b.depth << ";\n        bottom        " << b.bottom
+              << ";\n        initialHeight " << b.initialHeight << ";\n    }\n";
+        o << "}\n";
+    }
+    const std::string path = caseDir + "/constant/particleProperties";
+    std::ofstream out(path + ".tmp");
+    out << o.str();
+    out.close();
+    if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
+        throw FatalError(where(path, 0) + "cannot write");
+}
+
+PhysicsParameters readPhysics(const std::string& caseDir) {
+    PhysicsParameters p;
+    readParticleProperties(caseDir, p);
+    readFluidProperties(caseDir, p);
+    readSchemes(caseDir, p);
+    const double g = p.gravityMagnitude();
+    for (BodyMotion& b : p.bodies) b.gravity = g;
+    return p;
+}
+
+ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p) {
+    const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
+    const double g = p.gravityMagnitude();
+    double up[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) up[d] = g > 0 ? -p.gravity[d] / g : 0.0;
+    ParticleSnapshot snap;
+    snap.dimension = s.dimension;
+    snap.time = s.time;
+    const std::size_t nf = s.fluidCount(), ns = s.solidCount();
+    snap.position.reserve(3 * (nf + ns));
+    for (std::size_t i = 0; i < nf; ++i) {
+        for (int d = 0; d < 3; ++d) {
+            snap.position.push_back(d < s.dimension ? s.position[d][i] : 0.0);
+            snap.velocity.push_back(d < s.dimension ? s.velocity[d][i] : 0.0);
+        }
+        snap.density.push_back(s.density[i]);
+        snap.pressure.push_back(eos.pressure(s.density[i]));
+        snap.kind.push_back(static_cast<int>(ParticleKind::fluid));
+        snap.id.push_back(s.fluidId[i]);
+    }
+    for (std::size_t k = 0; k < ns; ++k) {
+        const int b = s.solidBody[k];
+        double shift = 0, speed = 0;
+        if (b >= 0 && b < static_cast<int>(s.bodyHeight.size()) && b < static_cast<int>(p.bodies.size())) {
+            shift = s.bodyHeight[b] - p.bodies[b].initialHeight;
+            speed = p.bodies[b].heightRate(s.bodyHeight[b]);
+        }
+        for (int d = 0; d < 3; ++d) {
+            snap.position.push_back(d < s.dimension ? s.solidPosition[d][k] + shift * up[d] : 0.0);
+            snap.velocity.push_back(speed * up[d]);
+        }
+        snap.density.push_back(p.rho0);
+        snap.pressure.push_back(0.0);
+        snap.kind.push_back(static_cast<int>(b < 0 ? ParticleKind::wall : ParticleKind::body));
+        snap.id.push_back(s.solidId[k]);
+    }
+    return snap;
+}
+
+} // namespace sph

@@ -1,0 +1,42 @@
+// Reading a case's dictionaries: system/controlDict, system/sphSchemes, constant/fluidProperties and the
+// generated constant/particleProperties. Every keyword is checked against the valid list.
+#pragma once
+#include <string>
+#include "caseio/CaseState.H"
+#include "caseio/ParticleSnapshot.H"
+#include "solver/Parameters.H"
+
+namespace sph {
+
+class Dictionary;
+
+struct ControlSettings {
+    std::string startFrom = "latestTime";  // startTime | latestTime
+    double startTime = 0;
+    double endTime = 0;
+    double writeInterval = 0;
+    TimeStepControl timeStep;
+    int precisionBytes = 8;                // precision float | double
+    std::string backend = "auto";          // auto | cpu | cuda
+};
+
+ControlSettings readControlDict(const std::string& caseDir);
+
+// Fluid properties and schemes (the parts of PhysicsParameters the user sets in constant/ and system/).
+void readFluidProperties(const std::string& caseDir, PhysicsParameters& p);
+void readSchemes(const std::string& caseDir, PhysicsParameters& p);
+// Geometry written by sphMakeCase.
+void readParticleProperties(const std::string& caseDir, PhysicsParameters& p);
+void writeParticleProperties(const std::string& caseDir, const PhysicsParameters& p, const CaseState& s);
+
+// All of the above, for a solver or a post-processing utility.
+PhysicsParameters readPhysics(const std::string& caseDir);
+
+// The particles as an output file shows them: pressure from the equation of state, solids at their
+// current position (bodies displaced), solid velocity from the body motion.
+ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p);
+
+// A list of exactly `dimension` numbers, padded to 3 with zeros.
+void readPoint(const Dictionary& dict, const std::string& key, int dimension, double out[3]);
+
+} // namespace sph

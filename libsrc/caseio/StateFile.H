@@ -1,0 +1,18 @@
+// The exact particle state in a time directory (<time>/particles.bin): a small header (magic, format
+// version, dimension, precision, counts, time, last time step, step number, payload size, checksum)
+// followed by the arrays. Fluid fields are stored in the run's precision, so a restart continues bit
+// for bit; the reference geometry of the solids is always double. A truncated or corrupt file is
+// rejected with a message naming it.
+#pragma once
+#include <string>
+#include "caseio/CaseState.H"
+
+namespace sph {
+
+constexpr const char* stateFileName = "particles.bin";
+constexpr const char* vtkFileName = "particles.vtp";
+
+void writeStateFile(const std::string& path, const CaseState& state);
+CaseState readStateFile(const std::string& path);
+
+} // namespace sph

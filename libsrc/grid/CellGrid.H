@@ -1,0 +1,82 @@
+// The cell list ("bookkeeping" of the seed, section 2.5): a regular grid of cells at least 2h wide over
+// a box, particles sorted by cell, and cellStart[c] .. cellStart[c+1] the sorted range of cell c.
+// x is the fastest cell index, so the three cells of a row (cx-1 .. cx+1) form one contiguous range:
+// a neighbour query visits 3 ranges in 2D and 9 in 3D instead of 9 and 27 cells.
+#pragma once
+#include "core/Math.H"
+#include "core/Vec.H"
+
+namespace sph {
+
+template <class Real, int Dim>
+struct CellGrid {
+    Real origin[Dim];
+    Real invCellSize;
+    int n[Dim];
+
+    // Cubic cells of exactly cellSize from lo, enough of them to cover hi.
+    static CellGrid covering(const double* lo, const double* hi, double cellSize) {
+        CellGrid g;
+        for (int d = 0; d < Dim; ++d) {
+            g.origin[d] = Real(lo[d]);
+            g.n[d] = 1;
+            while (lo[d] + g.n[d] * cellSize < hi[d]) ++g.n[d];
+        }
+        g.invCellSize = Real(1.0 / cellSize);
+        return g;
+    }
+
+    int cellCount() const {
+        int c = 1;
+        for (int d = 0; d < Dim; ++d) c *= n[d];
+        return c;
+    }
+
+    SPH_HD SPH_INLINE void coords(const Vec<Real, Dim>& x, int* c) const {
+        for (int d = 0; d < Dim; ++d) c[d] = static_cast<int>(mfloor((x[d] - origin[d]) * invCellSize));
+    }
+    SPH_HD SPH_INLINE int linear(const int* c) const {
+        return Dim == 2 ? c[0] + n[0] * c[1] : c[0] + n[0] * (c[1] + n[1] * c[Dim - 1]);
+    }
+    SPH_HD SPH_INLINE void decode(int index, int* c) const {
+        c[0] = index % n[0];
+        index /= n[0];
+        if (Dim == 2) {
+            c[1] = index;
+        } else {
+            c[1] = index % n[1];
+            c[Dim - 1] = index / n[1];
+        }
+    }
+    // Cell of a point, clamped into the grid: every particle gets a cell, even one that left the box.
+    SPH_HD SPH_INLINE int clampedIndex(const Vec<Real, Dim>& x) const {
+        int c[Dim];
+        coords(x, c);
+        for (int d = 0; d < Dim; ++d) c[d] = c[d] < 0 ? 0 : (c[d] >= n[d] ? n[d] - 1 : c[d]);
+        return linear(c);
+    }
+
+    // Calls visit(begin, end) for each contiguous sorted range of the cells around cell coordinates c
+    // (which may lie outside the grid: rows and columns outside are skipped).
+    template <class Visit>
+    SPH_HD SPH_INLINE void forNeighbourRanges(const int* c, const int* cellStart, Visit&& visit) const {
+        const int xLo = c[0] - 1 < 0 ? 0 : c[0] - 1;
+        const int xHi = c[0] + 1 >= n[0] ? n[0] - 1 : c[0] + 1;
+        if (xLo > xHi) return;
+        const int zLo = Dim == 3 ? c[Dim - 1] - 1 : 0, zHi = Dim == 3 ? c[Dim - 1] + 1 : 0;
+        for (int z = zLo; z <= zHi; ++z) {
+            if (Dim == 3 && (z < 0 || z >= n[Dim - 1])) continue;
+            for (int y = c[1] - 1; y <= c[1] + 1; ++y) {
+                if (y < 0 || y >= n[1]) continue;
+                int row[Dim];
+                row[1] = y;
+                if (Dim == 3) row[Dim - 1] = z;
+                row[0] = xLo;
+                const int first = linear(row);
+                visit(cellStart[first], cellStart[first + (xHi - xLo) + 1]);
+            }
+        }
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,43 @@
+// Fluid-fluid pair terms of the seed's continuity and momentum equations (Eq. 6-9):
+//   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad W_ij
+//   du_i/dt   = - sum_j m_j ((P_i + P_j)/(rho_i rho_j) + Pi_ij) grad W_ij + g
+//   Pi_ij     = -tau mu_ij (c_i + c_j)/(rho_i + rho_j) when u_ij . r_ij < 0,  mu_ij = h u_ij.r_ij/(r^2 + eps h^2)
+// Every factor is symmetric in i and j and grad W is antisymmetric in exact arithmetic AND in floating
+// point (r_ji = -r_ij exactly), so the momentum exchanged by a pair cancels to round-off.
+// Viscous = false compiles the artificial-viscosity branch away (a scene with tau = 0 pays nothing).
+#pragma once
+#include "core/Vec.H"
+
+namespace sph {
+
+template <class Real, int Dim, class Kernel, bool Viscous>
+struct FluidPair {
+    Kernel kernel;
+    Real mass;
+    Real h;
+    Real tau;       // artificial viscosity coefficient (seed: 0.01)
+    Real epsH2;     // eps h^2, eps = 0.01
+
+    struct Particle {
+        Vec<Real, Dim> x, u;
+        Real rho, p, c;
+    };
+
+    // Adds neighbour j's contribution to particle i's rates. densitySum is the sum without the
+    // leading rho_i (applied once per particle by the caller).
+    SPH_HD SPH_INLINE void accumulate(const Particle& i, const Particle& j, const Vec<Real, Dim>& rij, Real r2,
+                                      Real& densitySum, Vec<Real, Dim>& acceleration) const {
+        const Real F = kernel.gradFactor(msqrt(r2));  // grad_i W_ij = r_ij F
+        const Vec<Real, Dim> uij = i.u - j.u;
+        const Real ur = dot(uij, rij);
+        densitySum += mass * ur * F / j.rho;
+        Real coefficient = (i.p + j.p) / (i.rho * j.rho);
+        if (Viscous && ur < Real(0)) {
+            const Real mu = h * ur / (r2 + epsH2);
+            coefficient -= tau * mu * (i.c + j.c) / (i.rho + j.rho);
+        }
+        acceleration -= (mass * coefficient * F) * rij;
+    }
+};
+
+} // namespace sph

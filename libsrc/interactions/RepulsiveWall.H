@@ -1,0 +1,56 @@
+// Repulsive boundary particles after Monaghan & Kos (1999): a boundary particle k with unit normal n_k
+// (pointing into the fluid) pushes a fluid particle at d = x_fluid - x_k along n_k with the force per
+// unit mass  f = n_k R(psi) P(xi), where psi = |d . n_k| is the normal distance and xi the tangential
+// offset:
+//   R(psi) = A (1 - q)/sqrt(q),  q = psi/(2h) < 1,   A = coefficient c0^2 / h
+//   P(xi)  = (1 + cos(pi xi / db))/2 for |xi| < db (db = boundary particle spacing)
+// P sums to one over a row of boundary particles at spacing db, so a particle sliding along a wall feels
+// a constant force. In 3D the tangential offset is split along two tangent axes and P(xi1) P(xi2) is a
+// partition of unity over a square lattice of boundary particles.
+#pragma once
+#include "core/Math.H"
+#include "core/Vec.H"
+
+namespace sph {
+
+template <class Real, int Dim>
+struct RepulsiveWall {
+    Real A;
+    Real invTwoH;
+    Real spacing;
+    Real piOverSpacing;
+
+    // q is kept away from 0: a particle that reaches a wall gets a large but finite push.
+    static constexpr double qMin = 0.02;
+
+    SPH_HD SPH_INLINE Real tangentialWeight(Real xi) const {
+        xi = mabs(xi);
+        return xi < spacing ? Real(0.5) * (Real(1) + mcos(piOverSpacing * xi)) : Real(0);
+    }
+
+    // Adds the force per unit mass on a fluid particle at offset d from a boundary particle with normal n.
+    SPH_HD SPH_INLINE void accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n,
+                                      Vec<Real, Dim>& acceleration) const {
+        const Real psi = dot(d, n);
+        Real q = mabs(psi) * invTwoH;
+        if (q >= Real(1)) return;
+        const Vec<Real, Dim> t = d - psi * n;   // tangential offset
+        Real weight;
+        if constexpr (Dim == 2) {
+            weight = tangentialWeight(msqrt(dot(t, t)));
+        } else {
+            // Tangent axes: the two coordinate axes other than the one n points most along (exact for
+            // axis-aligned walls; corner particles with diagonal normals get an approximate split).
+            const Real n0 = mabs(n[0]), n1 = mabs(n[1]), n2 = mabs(n[2]);
+            const int a = (n0 >= n1 && n0 >= n2) ? 1 : 0;
+            const int b = (n2 >= n0 && n2 >= n1) ? 1 : 2;
+            weight = tangentialWeight(t[a]) * tangentialWeight(t[b]);
+        }
+        if (weight == Real(0)) return;
+        q = mmax(q, Real(qMin));
+        const Real R = A * (Real(1) - q) / msqrt(q);
+        acceleration += (R * weight) * n;
+    }
+};
+
+} // namespace sph

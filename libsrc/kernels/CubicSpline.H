@@ -1,0 +1,47 @@
+// Cubic-spline (M4) kernel, seed Eq. 3, support 2h: W = sigma (1 - 1.5q^2 + 0.75q^3) for q < 1,
+// sigma 0.25 (2 - q)^3 for 1 <= q < 2, with sigma = 1/(0.7 pi h^2) in 2D and 1/(pi h^3) in 3D.
+#pragma once
+#include "core/Qualifiers.H"
+
+namespace sph {
+
+template <class Real, int Dim>
+struct CubicSpline {
+    Real invH;
+    Real sigma;        // normalisation
+    Real gradScale;    // sigma / h^2: gradFactor = gradScale * f(q)
+
+    static constexpr const char* name = "cubicSpline";
+
+    CubicSpline() = default;
+    explicit CubicSpline(double h) {
+        const double pi = 3.14159265358979323846;
+        const double s = Dim == 2 ? 1.0 / (0.7 * pi * h * h) : 1.0 / (pi * h * h * h);
+        invH = Real(1.0 / h);
+        sigma = Real(s);
+        gradScale = Real(s / (h * h));
+    }
+
+    SPH_HD SPH_INLINE Real value(Real r) const {
+        const Real q = r * invH;
+        if (q < Real(1)) return sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+        if (q < Real(2)) {
+            const Real t = Real(2) - q;
+            return sigma * Real(0.25) * t * t * t;
+        }
+        return Real(0);
+    }
+
+    // (dW/dr) / r, so that grad_i W_ij = r_ij * gradFactor(|r_ij|). Finite at r = 0.
+    SPH_HD SPH_INLINE Real gradFactor(Real r) const {
+        const Real q = r * invH;
+        if (q < Real(1)) return gradScale * (Real(-3) + Real(2.25) * q);
+        if (q < Real(2)) {
+            const Real t = Real(2) - q;
+            return gradScale * Real(-0.75) * t * t / q;
+        }
+        return Real(0);
+    }
+};
+
+} // namespace sph

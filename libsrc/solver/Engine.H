@@ -1,0 +1,42 @@
+// A particle engine: one instantiation of the generic step (dimension, precision, kernel, viscosity,
+// bodies) on one backend (OpenMP host or CUDA device). The driver sees only this interface, so VTK,
+// Boost and the dictionaries never reach CUDA code, and device state stays behind the pointer.
+#pragma once
+#include <memory>
+#include <string>
+#include "caseio/CaseState.H"
+#include "solver/Parameters.H"
+
+namespace sph {
+
+struct StepReport {
+    double deltaT = 0;
+    double maxSignal = 0;        // max (c + |u|) over fluid particles, start of step
+    double maxAcceleration = 0;  // max |a|, start of step
+};
+
+class Engine {
+public:
+    virtual ~Engine() = default;
+    // Loads a state (the engine keeps its own copy in its precision, on its device).
+    virtual void upload(const CaseState& state) = 0;
+    // Copies the current state back (only at write times).
+    virtual void download(CaseState& state) const = 0;
+    // One RK2 step: rates at the start, dt from `control` (not beyond untilWrite), midpoint, final.
+    virtual StepReport step(const TimeStepControl& control, double untilWrite) = 0;
+    virtual double time() const = 0;
+    virtual std::string describe() const = 0;   // backend, precision, template choices
+    virtual std::size_t deviceBytes() const = 0;   // memory held for particle data
+};
+
+enum class Backend { cpu, cuda };
+
+// Picks and builds the instantiation for these parameters. precisionBytes: 4 or 8.
+std::unique_ptr<Engine> makeEngine(Backend backend, int precisionBytes, const PhysicsParameters& parameters);
+std::unique_ptr<Engine> makeHostEngine(int precisionBytes, const PhysicsParameters& parameters);
+std::unique_ptr<Engine> makeCudaEngine(int precisionBytes, const PhysicsParameters& parameters);
+// Number of CUDA devices usable now (0 without CUDA support or without a device).
+int cudaDeviceCount();
+std::string cudaDeviceName();
+
+} // namespace sph

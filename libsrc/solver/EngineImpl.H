@@ -1,0 +1,271 @@
+// The generic engine: one RK2 step of the whole particle system on backend B, for a dimension,
+// precision, kernel, viscosity switch and bodies switch fixed at compile time. Included by the host
+// instantiation (solver/HostEngines.C, g++) and the CUDA one (solver/CudaEngines.cu, nvcc), so both
+// backends run exactly these lines. The host touches particle data only in upload() and download().
+#pragma once
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include "bodies/BodyMotion.H"
+#include "core/FatalError.H"
+#include "solver/Engine.H"
+#include "solver/StepFunctors.H"
+
+namespace sph {
+
+template <class B, class Real, int Dim, class Kernel, bool Viscous, bool Bodies>
+class EngineImpl final : public Engine {
+    template <class T>
+    using Array = typename B::template Array<T>;
+
+public:
+    explicit EngineImpl(const PhysicsParameters& p)
+        : params_(p), kernel_(p.h), eos_(p.rho0, p.P0, p.gamma, p.chi) {
+        pair_ = FluidPair<Real, Dim, Kernel, Viscous>{kernel_, Real(p.mass), Real(p.h), Real(p.tau),
+                                                       Real(p.epsilon * p.h * p.h)};
+        const double c0 = p.soundSpeed();
+        wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionCoefficient * c0 * c0 / p.h), Real(0.5 / p.h),
+                                         Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing)};
+        for (int d = 0; d < Dim; ++d) gravity_[d] = Real(p.gravity[d]);
+        // Cells a hair wider than 2h, so rounding in the cell index never hides a pair inside the support.
+        cellSize_ = 2.0 * p.h * (1.0 + 1e-6);
+        grid_ = CellGrid<Real, Dim>::covering(p.domainMin, p.domainMax, cellSize_);
+    }
+
+    void upload(const CaseState& s) override {
+        time_ = s.time;
+        previousDeltaT_ = s.previousDeltaT;
+        step_ = s.step;
+        n_ = static_cast<int>(s.fluidCount());
+        for (int d = 0; d < Dim; ++d) {
+            B::upload(x_[d], converted(s.position[d]));
+            B::upload(u_[d], converted(s.velocity[d]));
+            for (Array<Real>* a : {&x0_[d], &u0_[d], &a_[d]}) a->resize(n_);
+        }
+        B::upload(rho_, converted(s.density));
+        for (Array<Real>* a : {&rho0_, &p_, &c_, &drho_}) a->resize(n_);
+        B::upload(id_, s.fluidId);
+        for (Array<int>* a : {&idSpare_, &cell_}) a->resize(n_);
+        bodyHeight_ = s.bodyHeight;
+        uploadSolids(s);
+    }
+
+    void download(CaseState& s) const override {
+        s.dimension = Dim;
+        s.precisionBytes = sizeof(Real);
+        s.time = time_;
+        s.previousDeltaT = previousDeltaT_;
+        s.step = step_;
+        for (int d = 0; d < 3; ++d) {
+            s.position[d] = d < Dim ? widened(x_[d]) : std::vector<double>();
+            s.velocity[d] = d < Dim ? widened(u_[d]) : std::vector<double>();
+        }
+        s.density = widened(rho_);
+        B::download(id_, s.fluidId);
+        s.bodyHeight = bodyHeight_;
+        // Solids: the host copy in sorted order made at upload (walls never move; bodies move by height).
+        for (int d = 0; d < 3; ++d) {
+            s.solidPosition[d] = solidHost_.solidPosition[d];
+            s.solidNormal[d] = solidHost_.solidNormal[d];
+        }
+        s.solidBody = solidHost_.solidBody;
+        s.solidId = solidHost_.solidId;
+    }
+
+    StepReport step(const TimeStepControl& control, double writeTime) override {
+        StepReport report;
+        sortFluid();
+        evaluateRates(bodyHeight_);
+        Real maxSignal = 0, maxAcceleration = 0;
+        B::max2(n_, SignalAndAcceleration<Real, Dim>{view()}, maxSignal, maxAcceleration);
+        report.maxSignal = maxSignal;
+        report.maxAcceleration = maxAcceleration;
+        const double untilWrite = writeTime - time_;
+        const double dt = control.choose(params_.h, maxSignal, maxAcceleration, previousDeltaT_, untilWrite);
+        if (!(dt > 0) || !std::isfinite(dt))
+            throw FatalError("time step " + std::to_string(dt) + " at Time = " + std::to_string(time_) +
+                             ": max(c + |u|) = " + std::to_string(report.maxSignal) +
+                             ", max |a| = " + std::to_string(report.maxAcceleration));
+        report.deltaT = dt;
+
+        B::forEach(n_, PredictHalfStep<Real, Dim>{view(), Real(0.5 * dt), eos_});
+        std::vector<double> midHeight(bodyHeight_.size()), endHeight(bodyHeight_.size());
+        for (std::size_t b = 0; b < bodyHeight_.size(); ++b) {
+            const BodyMotion& m = params_.bodies[b];
+            endHeight[b] = rk2Scalar(bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
+        }
+        evaluateRates(midHeight);
+        B::forEach(n_, CorrectFullStep<Real, Dim>{view(), Real(dt)});
+        bodyHeight_ = endHeight;
+
+        time_ = dt == untilWrite ? writeTime : time_ + dt;
+        previousDeltaT_ = dt;
+        ++step_;
+        return report;
+    }
+
+    double time() const override { return time_; }
+
+    std::string describe() const override {
+        std::ostringstream o;
+        o << B::name << ", " << (sizeof(Real) == 4 ? "float" : "double") << ", " << Dim << "D, kernel "
+          << Kernel::name << ", viscosity " << (Viscous ? "artificial" : "none") << ", "
+          << (Bodies ? "moving bodies" : "no moving body");
+        return o.str();
+    }
+
+    std::size_t deviceBytes() const override {
+        std::size_t bytes = rho_.bytes() + rho0_.bytes() + p_.bytes() + c_.bytes() + drho_.bytes() +
+                            id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
+                            solidCellStart_.bytes();
+        for (int d = 0; d < Dim; ++d)
+            bytes += x_[d].bytes() + u_[d].bytes() + x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
+                     solidX_[d].bytes() + solidNormal_[d].bytes();
+        return bytes + B::scratchBytes();
+    }
+
+private:
+    FluidView<Real, Dim> view() {
+        FluidView<Real, Dim> v;
+        v.n = n_;
+        for (int d = 0; d < Dim; ++d) {
+            v.x[d] = x_[d].data();
+            v.u[d] = u_[d].data();
+            v.x0[d] = x0_[d].data();
+            v.u0[d] = u0_[d].data();
+            v.a[d] = a_[d].data();
+        }
+        v.rho = rho_.data();
+        v.p = p_.data();
+        v.c = c_.data();
+        v.rho0 = rho0_.data();
+        v.drho = drho_.data();
+        v.id = id_.data();
+        v.cell = cell_.data();
+        return v;
+    }
+
+    // Sort the fluid by cell (stable, so the order, and with it every sum, is reproducible) and gather
+    // all fields into that order; neighbours are then close in memory.
+    void sortFluid() {
+        B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
+        B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_);
+        for (int d = 0; d < Dim; ++d) {
+            x_[d].swap(x0_[d]);
+            u_[d].swap(u0_[d]);
+        }
+        rho_.swap(rho0_);
+        id_.swap(idSpare_);
+        B::forEach(n_, GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_, eos_});
+    }
+
+    void evaluateRates(const std::vector<double>& heights) {
+        SolidView<Real, Dim> s = solidView_;
+        for (std::size_t b = 0; b < heights.size(); ++b) {
+            const double shift = heights[b] - params_.bodies[b].initialHeight;
+            for (int d = 0; d < Dim; ++d) s.group[b + 1].displacement[d] = Real(shift * up_[d]);
+        }
+        B::forEach(n_, EvaluateRates<Real, Dim, Kernel, Viscous, Bodies>{
+                           view(), grid_, cellStart_.data(), s, pair_, wall_, Real(4 * params_.h * params_.h), gravity_});
+    }
+
+    // Walls and each body become a group sorted by the group's own grid: walls on the domain grid, a body
+    // on a grid around its particles in its reference position (it only translates, so its grid never
+    // needs rebuilding).
+    void uploadSolids(const CaseState& s) {
+        const int groups = 1 + static_cast<int>(params_.bodies.size());
+        if (groups > maxSolidGroups)
+            throw FatalError("at most " + std::to_string(maxSolidGroups - 1) + " moving bodies are supported");
+        if (!Bodies && groups > 1) throw FatalError("internal: engine without bodies given a case with bodies");
+        const double g = params_.gravityMagnitude();
+        for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -params_.gravity[d] / g : 0.0;
+
+        solidHost_ = CaseState();
+        std::vector<int> groupCellStart;
+        SolidView<Real, Dim> view{};
+        view.groups = groups;
+        for (int group = 0; group < groups; ++group) {
+            std::vector<int> members;
+            for (std::size_t k = 0; k < s.solidCount(); ++k)
+                if (s.solidBody[k] == group - 1) members.push_back(static_cast<int>(k));
+            CellGrid<Real, Dim> grid = grid_;
+            if (group > 0) grid = boundingGrid(s, members);
+            // Counting sort of this group's members by cell, on the host (once per run).
+            const int cells = grid.cellCount();
+            std::vector<int> key(members.size());
+            for (std::size_t m = 0; m < members.size(); ++m) {
+                Vec<Real, Dim> x;
+                for (int d = 0; d < Dim; ++d) x[d] = Real(s.solidPosition[d][members[m]]);
+                key[m] = grid.clampedIndex(x);
+            }
+            typename HostBackend::template Array<int> order, start;
+            HostBackend::sortByKey(static_cast<int>(members.size()), cells, key.data(), order, start);
+            const int offset = static_cast<int>(solidHost_.solidBody.size());
+            for (std::size_t m = 0; m < members.size(); ++m) {
+                const int k = members[order.data()[m]];
+                for (int d = 0; d < Dim; ++d) {
+                    solidHost_.solidPosition[d].push_back(s.solidPosition[d][k]);
+                    solidHost_.solidNormal[d].push_back(s.solidNormal[d][k]);
+                }
+                solidHost_.solidBody.push_back(s.solidBody[k]);
+                solidHost_.solidId.push_back(s.solidId[k]);
+            }
+            groupOffsets_[group] = static_cast<int>(groupCellStart.size());
+            for (int c = 0; c <= cells; ++c) groupCellStart.push_back(offset + start.data()[c]);
+            view.group[group].grid = grid;
+            view.group[group].displacement = Vec<Real, Dim>::zero();
+        }
+        for (int d = 0; d < Dim; ++d) {
+            B::upload(solidX_[d], converted(solidHost_.solidPosition[d]));
+            B::upload(solidNormal_[d], converted(solidHost_.solidNormal[d]));
+            view.x[d] = solidX_[d].data();
+            view.normal[d] = solidNormal_[d].data();
+        }
+        B::upload(solidCellStart_, groupCellStart);
+        for (int group = 0; group < groups; ++group) view.group[group].cellStart = solidCellStart_.data() + groupOffsets_[group];
+        solidView_ = view;
+    }
+
+    CellGrid<Real, Dim> boundingGrid(const CaseState& s, const std::vector<int>& members) const {
+        double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+        for (int k : members)
+            for (int d = 0; d < Dim; ++d) {
+                lo[d] = std::min(lo[d], s.solidPosition[d][k]);
+                hi[d] = std::max(hi[d], s.solidPosition[d][k]);
+            }
+        return CellGrid<Real, Dim>::covering(lo, hi, cellSize_);
+    }
+
+    static std::vector<Real> converted(const std::vector<double>& v) { return std::vector<Real>(v.begin(), v.end()); }
+    static std::vector<double> widened(const Array<Real>& a) {
+        std::vector<Real> host;
+        B::download(a, host);
+        return std::vector<double>(host.begin(), host.end());
+    }
+
+    PhysicsParameters params_;
+    Kernel kernel_;
+    Tait<Real> eos_;
+    FluidPair<Real, Dim, Kernel, Viscous> pair_{};
+    RepulsiveWall<Real, Dim> wall_{};
+    Vec<Real, Dim> gravity_{};
+    double cellSize_ = 0;
+    CellGrid<Real, Dim> grid_{};
+    double up_[3] = {0, 0, 0};
+
+    double time_ = 0, previousDeltaT_ = 0;
+    std::int64_t step_ = 0;
+    int n_ = 0;
+    Array<Real> x_[Dim], u_[Dim], x0_[Dim], u0_[Dim], a_[Dim];
+    Array<Real> rho_, rho0_, p_, c_, drho_;
+    Array<int> id_, idSpare_, cell_, order_, cellStart_;
+    std::vector<double> bodyHeight_;
+
+    Array<Real> solidX_[Dim], solidNormal_[Dim];
+    Array<int> solidCellStart_;
+    int groupOffsets_[maxSolidGroups] = {};
+    SolidView<Real, Dim> solidView_{};
+    CaseState solidHost_;
+};
+
+} // namespace sph

@@ -1,0 +1,42 @@
+// Everything an engine needs to advance the particles, gathered once from the case dictionaries.
+// Plain data (double precision); each engine converts to its own precision.
+#pragma once
+#include <string>
+#include <vector>
+#include "bodies/BodyMotion.H"
+
+namespace sph {
+
+struct PhysicsParameters {
+    int dimension = 2;
+    double dp = 0, h = 0, mass = 0;
+    double domainMin[3] = {0, 0, 0}, domainMax[3] = {0, 0, 0};
+    // fluid
+    double rho0 = 1000, gamma = 7, P0 = 0, chi = 0;
+    double gravity[3] = {0, 0, 0};
+    // schemes
+    std::string kernel = "cubicSpline";
+    std::string viscosity = "artificial";
+    double tau = 0.01, epsilon = 0.01;
+    double repulsionCoefficient = 0.01;  // A = coefficient c0^2 / h
+    double solidSpacing = 0;             // boundary particle spacing (Monaghan-Kos db)
+    std::vector<BodyMotion> bodies;
+
+    double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
+    double supportRadius() const { return 2 * h; }
+    double gravityMagnitude() const;
+    bool viscous() const { return viscosity != "none" && tau > 0; }
+};
+
+// Time-step control (host side): seed's CFL condition, cut at once, grown by at most 20% a step,
+// capped by maxDeltaT, and shortened to land exactly on the next write time.
+struct TimeStepControl {
+    double maxCFL = 0.2;
+    double maxDeltaT = 1e30;
+    double growth = 1.2;
+
+    // maxSignal = max_i (c_i + |u_i|), maxAcceleration = max_i |a_i|.
+    double choose(double h, double maxSignal, double maxAcceleration, double previous, double untilWrite) const;
+};
+
+} // namespace sph

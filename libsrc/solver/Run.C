@@ -1,0 +1,192 @@
+#include "solver/Run.H"
+#include <omp.h>
+#include <unistd.h>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include "caseio/CaseSettings.H"
+#include "caseio/StateFile.H"
+#include "caseio/TimeDirectories.H"
+#include "core/FatalError.H"
+#include "solver/Engine.H"
+#include "vtkio/VtkWriter.H"
+
+namespace sph {
+
+namespace {
+
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onSignal(int signal) { stopSignal = signal; }
+
+std::string nowString(const char* format) {
+    const std::time_t t = std::time(nullptr);
+    char buffer[64];
+    std::strftime(buffer, sizeof buffer, format, std::localtime(&t));
+    return buffer;
+}
+
+void banner(const SolveOptions& o, const std::string& caseDir) {
+    char host[256] = "unknown";
+    gethostname(host, sizeof host - 1);
+    std::cout << "/*---------------------------------------------------------------------------*\\\n"
+              << "  sph: weakly-compressible SPH          | CPU (OpenMP) and CUDA backends\n"
+              << "\\*---------------------------------------------------------------------------*/\n"
+              << "Build  : sph 0.1" <<
+#ifdef SPH_HAVE_CUDA
+        " (with CUDA)"
+#else
+        " (without CUDA)"
+#endif
+              << "\nExec   : " << o.commandLine << "\nDate   : " << nowString("%b %d %Y")
+              << "\nTime   : " << nowString("%H:%M:%S") << "\nHost   : " << host << "\nPID    : " << getpid()
+              << "\nCase   : " << std::filesystem::absolute(caseDir).lexically_normal().string() << "\n\n";
+}
+
+// The start time directory: -time / -latestTime on the command line, else controlDict's startFrom.
+TimeDirectory startDirectory(const std::string& caseDir, const SolveOptions& o, const ControlSettings& c) {
+    if (!o.startTime.empty()) return selectTimes(caseDir, o.startTime, false).front();
+    if (o.latestTime || c.startFrom == "latestTime") return selectTimes(caseDir, "", true).front();
+    const std::vector<TimeDirectory> all = selectTimes(caseDir, "", false);
+    for (const TimeDirectory& t : all)
+        if (std::abs(t.value - c.startTime) <= 1e-12 * std::max(1.0, std::abs(c.startTime))) return t;
+    throw FatalError(where(caseDir + "/system/controlDict", 0) + "keyword 'startTime': no time directory for " +
+                     timeName(c.startTime) + " (startFrom startTime)");
+}
+
+void writeTime(const std::string& caseDir, const CaseState& state, const PhysicsParameters& p) {
+    const ParticleSnapshot snapshot = makeSnapshot(state, p);
+    writeTimeDirectory(caseDir, timeName(state.time), [&](const std::string& dir) {
+        writeStateFile(dir + "/" + stateFileName, state);
+        writeVtp(dir + "/" + vtkFileName, snapshot);
+    });
+    writeSeries(caseDir);
+}
+
+std::string seconds(double s) {
+    std::ostringstream o;
+    if (s < 120) o << std::fixed << std::setprecision(1) << s << " s";
+    else if (s < 7200) o << std::fixed << std::setprecision(1) << s / 60 << " min";
+    else o << std::fixed << std::setprecision(2) << s / 3600 << " h";
+    return o.str();
+}
+
+} // namespace
+
+int runSolve(const SolveOptions& o) {
+    const std::string caseDir = checkCaseDir(o.caseDir);
+    const ControlSettings control = readControlDict(caseDir);
+    const PhysicsParameters params = readPhysics(caseDir);
+    const TimeDirectory start = startDirectory(caseDir, o, control);
+    CaseState state = readStateFile(caseDir + "/" + start.name + "/" + stateFileName);
+    if (state.dimension != params.dimension)
+        throw FatalError(where(caseDir + "/" + start.name + "/" + stateFileName, 0) + "the particle file is " +
+                         std::to_string(state.dimension) + "D but constant/particleProperties says " +
+                         std::to_string(params.dimension) + "D");
+    if (state.bodyHeight.size() != params.bodies.size())
+        throw FatalError(where(caseDir + "/" + start.name + "/" + stateFileName, 0) +
+                         "the particle file does not match the bodies of constant/particleProperties (re-run sphMakeCase)");
+
+    banner(o, caseDir);
+    Backend backend = Backend::cpu;
+    std::string why = "backend cpu in controlDict";
+    if (control.backend == "cuda") {
+        if (cudaDeviceCount() == 0)
+            throw FatalError(where(caseDir + "/system/controlDict", 0) +
+                             "keyword 'backend': cuda requested but no CUDA device is available" +
+#ifdef SPH_HAVE_CUDA
+                             std::string("")
+#else
+                             std::string(" (this build has no CUDA support)")
+#endif
+            );
+        backend = Backend::cuda;
+        why = "backend cuda in controlDict";
+    } else if (control.backend == "auto") {
+        backend = cudaDeviceCount() > 0 ? Backend::cuda : Backend::cpu;
+        why = backend == Backend::cuda ? "auto: CUDA device found" : "auto: no CUDA device found";
+    }
+    std::unique_ptr<Engine> engine = makeEngine(backend, control.precisionBytes, params);
+    state.precisionBytes = control.precisionBytes;
+    engine->upload(state);
+
+    const std::size_t nf = state.fluidCount(), ns = state.solidCount(), total = nf + ns;
+    std::cout << "Backend    : " << (backend == Backend::cuda ? "cuda (" + cudaDeviceName() + ")"
+                                                                  : "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads)")
+              << "  [" << why << "]\n"
+              << "Precision  : " << (control.precisionBytes == 4 ? "float" : "double") << "\n"
+              << "Engine     : " << engine->describe() << "\n"
+              << "Particles  : " << nf << " fluid, " << ns << " boundary (" << total << " total)\n"
+              << "dp, h      : " << params.dp << ", " << params.h << "   c0 = " << params.soundSpeed() << " m/s\n"
+              << "Memory     : " << engine->deviceBytes() / 1048576.0 << " MiB particle data ("
+              << (total ? engine->deviceBytes() / total : 0) << " bytes/particle)\n"
+              << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
+              << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval
+              << "\n\n";
+
+    stopSignal = 0;
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const auto wallStart = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
+    auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
+    const double startTime = engine->time();
+    std::int64_t steps = 0, stepsSinceWrite = 0;
+    double lastWriteWall = 0, lastProgressWall = 0;
+    StepReport last;
+
+    auto report = [&](bool written) {
+        const double w = wall();
+        const double rate = stepsSinceWrite / std::max(1e-9, w - lastWriteWall);
+        const double simulatedPerWall = (engine->time() - startTime) / std::max(1e-9, w);
+        const double remaining = simulatedPerWall > 0 ? (control.endTime - engine->time()) / simulatedPerWall : 0;
+        std::cout << "Time = " << timeName(engine->time()) << "\n"
+                  << "deltaT = " << last.deltaT << "  steps = " << steps << "  steps/s = " << std::setprecision(4)
+                  << rate << "  particle-steps/s = " << rate * total << std::setprecision(6) << "\n"
+                  << "max(c+|u|) = " << last.maxSignal << "  max|a| = " << last.maxAcceleration << "\n"
+                  << "ExecutionTime = " << double(std::clock() - cpuStart) / CLOCKS_PER_SEC
+                  << " s  ClockTime = " << std::lround(w) << " s  ETA = " << seconds(remaining) << "\n"
+                  << (written ? "Writing " + timeName(engine->time()) + "\n" : "") << std::endl;
+        if (written) {
+            lastWriteWall = w;
+            stepsSinceWrite = 0;
+        }
+        lastProgressWall = w;
+    };
+
+    const double wi = control.writeInterval;
+    while (engine->time() < control.endTime) {
+        const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
+        const double nextWrite = std::min(k * wi, control.endTime);
+        last = engine->step(control.timeStep, nextWrite);
+        ++steps;
+        ++stepsSinceWrite;
+        if (engine->time() == nextWrite || stopSignal) {
+            engine->download(state);
+            writeTime(caseDir, state, params);
+            report(true);
+        } else if (wall() - lastProgressWall > 30) {
+            report(false);
+        }
+        if (stopSignal) {
+            std::cerr << "\n" << fatalPrefix() << "\nstopped by signal " << (stopSignal == SIGINT ? "SIGINT" : "SIGTERM")
+                      << " at Time = " << timeName(engine->time()) << "; the state is written to " << caseDir << "/"
+                      << timeName(engine->time()) << " (restart with startFrom latestTime)\n" << std::endl;
+            return 128 + stopSignal;
+        }
+    }
+
+    const double w = wall();
+    std::cout << "End of run: " << steps << " steps to Time = " << timeName(engine->time()) << ", " << total
+              << " particles\nMean steps/s = " << steps / std::max(1e-9, w) << "  particle-steps/s = "
+              << steps * double(total) / std::max(1e-9, w) << "\nExecutionTime = "
+              << double(std::clock() - cpuStart) / CLOCKS_PER_SEC << " s  ClockTime = " << std::lround(w)
+              << " s\nResults: " << writeSeries(caseDir) << "\n\nEnd\n" << std::endl;
+    return 0;
+}
+
+} // namespace sph

@@ -1,0 +1,186 @@
+// The per-particle work of one RK2 step, as functors that the OpenMP loop and the CUDA kernel both run.
+// Each equation lives in kernels/, eos/, interactions/ or integrators/; these only load, call and store.
+#pragma once
+#include "core/Vec.H"
+#include "eos/Tait.H"
+#include "grid/CellGrid.H"
+#include "integrators/RungeKutta2.H"
+#include "interactions/FluidPair.H"
+#include "interactions/RepulsiveWall.H"
+
+namespace sph {
+
+// Raw pointers to the fluid arrays (structure of arrays); copied by value into kernels.
+template <class Real, int Dim>
+struct FluidView {
+    int n;
+    Real* x[Dim];
+    Real* u[Dim];
+    Real* rho;
+    Real* p;
+    Real* c;
+    Real* x0[Dim];
+    Real* u0[Dim];
+    Real* rho0;
+    Real* a[Dim];
+    Real* drho;
+    int* id;
+    int* cell;
+};
+
+// Solid particles of one group (the fixed walls, or one moving body in its own frame), sorted by the
+// group's grid; a fluid particle at x looks them up at x - displacement.
+template <class Real, int Dim>
+struct SolidGroupView {
+    CellGrid<Real, Dim> grid;
+    const int* cellStart;
+    Vec<Real, Dim> displacement;
+};
+
+constexpr int maxSolidGroups = 5;  // the walls and up to four moving bodies
+
+template <class Real, int Dim>
+struct SolidView {
+    const Real* x[Dim];
+    const Real* normal[Dim];
+    int groups;
+    SolidGroupView<Real, Dim> group[maxSolidGroups];
+};
+
+// Cell of each particle from its position (clamped into the grid).
+template <class Real, int Dim>
+struct AssignCell {
+    FluidView<Real, Dim> f;
+    CellGrid<Real, Dim> grid;
+    SPH_HD void operator()(int i) const { f.cell[i] = grid.clampedIndex(load<Real, Dim>(f.x, i)); }
+};
+
+// Gathers the state into cell order (from the spare x0/u0/rho0 arrays, which the caller swaps in
+// beforehand) and evaluates the equation of state on the way.
+template <class Real, int Dim>
+struct GatherSorted {
+    FluidView<Real, Dim> f;
+    const int* order;
+    const int* idFrom;
+    CellGrid<Real, Dim> grid;
+    Tait<Real> eos;
+    SPH_HD void operator()(int i) const {
+        const int from = order[i];
+        for (int d = 0; d < Dim; ++d) {
+            f.x[d][i] = f.x0[d][from];
+            f.u[d][i] = f.u0[d][from];
+        }
+        const Real rho = f.rho0[from];
+        f.rho[i] = rho;
+        f.p[i] = eos.pressure(rho);
+        f.c[i] = eos.soundSpeed(rho);
+        f.id[i] = idFrom[from];
+        f.cell[i] = grid.clampedIndex(load<Real, Dim>(f.x, i));
+    }
+};
+
+// Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the repulsive walls).
+template <class Real, int Dim, class Kernel, bool Viscous, bool Bodies>
+struct EvaluateRates {
+    FluidView<Real, Dim> f;
+    CellGrid<Real, Dim> grid;
+    const int* cellStart;
+    SolidView<Real, Dim> s;
+    FluidPair<Real, Dim, Kernel, Viscous> pair;
+    RepulsiveWall<Real, Dim> wall;
+    Real support2;
+    Vec<Real, Dim> gravity;
+
+    using Particle = typename FluidPair<Real, Dim, Kernel, Viscous>::Particle;
+
+    SPH_HD SPH_INLINE Particle particle(int j) const {
+        Particle q;
+        q.x = load<Real, Dim>(f.x, j);
+        q.u = load<Real, Dim>(f.u, j);
+        q.rho = f.rho[j];
+        q.p = f.p[j];
+        q.c = f.c[j];
+        return q;
+    }
+
+    SPH_HD void operator()(int i) const {
+        const Particle pi = particle(i);
+        Real densitySum = Real(0);
+        Vec<Real, Dim> acceleration = Vec<Real, Dim>::zero();
+
+        int c[Dim];
+        grid.decode(f.cell[i], c);
+        grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
+            for (int j = begin; j < end; ++j) {
+                const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
+                const Real r2 = dot(rij, rij);
+                if (r2 >= support2 || j == i) continue;
+                pair.accumulate(pi, particle(j), rij, r2, densitySum, acceleration);
+            }
+        });
+
+        const int groups = Bodies ? s.groups : 1;
+        for (int g = 0; g < groups; ++g) {
+            const SolidGroupView<Real, Dim>& group = s.group[g];
+            const Vec<Real, Dim> xg = pi.x - group.displacement;
+            int cg[Dim];
+            group.grid.coords(xg, cg);
+            group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
+                for (int k = begin; k < end; ++k)
+                    wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), acceleration);
+            });
+        }
+
+        acceleration += gravity;
+        store<Real, Dim>(f.a, i, acceleration);
+        f.drho[i] = pi.rho * densitySum;
+    }
+};
+
+// max (c + |u|) and max |a| for the CFL condition.
+template <class Real, int Dim>
+struct SignalAndAcceleration {
+    FluidView<Real, Dim> f;
+    SPH_HD void operator()(int i, Real& signal, Real& acceleration) const {
+        const Vec<Real, Dim> u = load<Real, Dim>(f.u, i), a = load<Real, Dim>(f.a, i);
+        signal = f.c[i] + msqrt(dot(u, u));
+        acceleration = msqrt(dot(a, a));
+    }
+};
+
+// RK2 (midpoint) stage 1: keep the start state, move to the half step, update the equation of state.
+template <class Real, int Dim>
+struct PredictHalfStep {
+    FluidView<Real, Dim> f;
+    Real halfDt;
+    Tait<Real> eos;
+    SPH_HD void operator()(int i) const {
+        for (int d = 0; d < Dim; ++d) {
+            f.x0[d][i] = f.x[d][i];
+            f.u0[d][i] = f.u[d][i];
+            f.x[d][i] = rk2Midpoint(f.x0[d][i], f.u0[d][i], halfDt);
+            f.u[d][i] = rk2Midpoint(f.u0[d][i], f.a[d][i], halfDt);
+        }
+        f.rho0[i] = f.rho[i];
+        const Real rho = rk2Midpoint(f.rho0[i], f.drho[i], halfDt);
+        f.rho[i] = rho;
+        f.p[i] = eos.pressure(rho);
+        f.c[i] = eos.soundSpeed(rho);
+    }
+};
+
+// RK2 stage 2: the full step from the start state with the midpoint rates.
+template <class Real, int Dim>
+struct CorrectFullStep {
+    FluidView<Real, Dim> f;
+    Real dt;
+    SPH_HD void operator()(int i) const {
+        for (int d = 0; d < Dim; ++d) {
+            f.x[d][i] = rk2Full(f.x0[d][i], f.u[d][i], dt);   // midpoint velocity
+            f.u[d][i] = rk2Full(f.u0[d][i], f.a[d][i], dt);
+        }
+        f.rho[i] = rk2Full(f.rho0[i], f.drho[i], dt);
+    }
+};
+
+} // namespace sph

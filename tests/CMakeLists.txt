@@ -1,0 +1,22 @@
+# GoogleTest suites registered with CTest. Unit and application tests run on the CPU; GPU tests are
+# labelled "gpu" and skip themselves (GTEST_SKIP) when no CUDA device is present.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB unitSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.C)
+set_source_files_properties(${unitSources} PROPERTIES LANGUAGE CXX)
+add_executable(sphUnitTests ${unitSources})
+target_link_libraries(sphUnitTests PRIVATE sph GTest::gtest GTest::gtest_main ${VTK_LIBRARIES} Eigen3::Eigen)
+target_compile_definitions(sphUnitTests PRIVATE
+  SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(sphUnitTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+
+file(GLOB gpuSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.C)
+if(gpuSources)
+  set_source_files_properties(${gpuSources} PROPERTIES LANGUAGE CXX)
+  add_executable(sphGpuTests ${gpuSources})
+  target_link_libraries(sphGpuTests PRIVATE sph GTest::gtest GTest::gtest_main)
+  target_compile_definitions(sphGpuTests PRIVATE
+    SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(sphGpuTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
+endif()
