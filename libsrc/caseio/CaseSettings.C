@@ -78,13 +78,15 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
 
 void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/constant/particleProperties");
-    dict.checkKeys({"dimension", "dp", "h", "mass", "domain", "solidSpacing", "fluidParticles", "solidParticles", "bodies"});
+    dict.checkKeys({"dimension", "dp", "h", "mass", "domain", "solidSpacing", "stillWaterLevel", "stillWaterDepth", "fluidParticles", "solidParticles", "bodies"});
     p.dimension = static_cast<int>(dict.integer("dimension"));
     if (p.dimension != 2 && p.dimension != 3) dict.fail("dimension", "expected 2 or 3");
     p.dp = dict.positiveScalar("dp");
     p.h = dict.positiveScalar("h");
     p.mass = dict.positiveScalar("mass");
     p.solidSpacing = dict.positiveScalar("solidSpacing");
+    p.stillWaterLevel = dict.scalar("stillWaterLevel");
+    p.stillWaterDepth = dict.positiveScalar("stillWaterDepth");
     const Dictionary& domain = dict.subDict("domain");
     domain.checkKeys({"min", "max"});
     readPoint(domain, "min", p.dimension, p.domainMin);
@@ -124,6 +126,8 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
     o << "h               " << p.h << ";\n";
     o << "mass            " << p.mass << ";\n";
     o << "solidSpacing    " << p.solidSpacing << ";\n";
+    o << "stillWaterLevel " << p.stillWaterLevel << ";  // initial free surface height\n";
+    o << "stillWaterDepth " << p.stillWaterDepth << ";  // initial fluid depth\n";
     o << "fluidParticles  " << s.fluidCount() << ";\n";
     o << "solidParticles  " << s.solidCount() << ";\n";
     o << "domain\n{\n    min " << point(p.domainMin) << ";\n    max " << point(p.domainMax) << ";\n}\n";

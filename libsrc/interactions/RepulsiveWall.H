@@ -5,7 +5,11 @@
 //   R(psi) = A (1 - q)/sqrt(q),  q = psi/(2h) < 1,   A = coefficient c0^2 / h
 //   P(xi)  = (1 + cos(pi xi / db))/2 for |xi| < db (db = boundary particle spacing)
 // P sums to one over a row of boundary particles at spacing db, so a particle sliding along a wall feels
-// a constant force. In 3D the tangential offset is split along two tangent axes and P(xi1) P(xi2) is a
+// a constant force. The force is scaled by Monaghan & Kos's eps(z, u_perp) = eps(z) + eps(u_perp):
+//   eps(z) = 0.02 above the still-water level, |z|/h0 + 0.02 for -h0 < z < 0, 1 below -h0
+//            (z the height relative to the still-water level, h0 the still-water depth), so the wall
+//            pushes about as hard as the hydrostatic pressure it holds back;
+//   eps(u_perp) = min(1, 20 |u_perp| / c0) for a particle approaching the wall (u_perp < 0), else 0. In 3D the tangential offset is split along two tangent axes and P(xi1) P(xi2) is a
 // partition of unity over a square lattice of boundary particles.
 #pragma once
 #include "core/Math.H"
@@ -19,6 +23,10 @@ struct RepulsiveWall {
     Real invTwoH;
     Real spacing;
     Real piOverSpacing;
+    Real stillWaterLevel;
+    Real invDepth;       // 1 / h0
+    Real twentyOverC0;   // 20 / c0
+    Vec<Real, Dim> up;   // unit vector against gravity
 
     // q is kept away from 0: a particle that reaches a wall gets a large but finite push.
     static constexpr double qMin = 0.02;
@@ -28,9 +36,17 @@ struct RepulsiveWall {
         return xi < spacing ? Real(0.5) * (Real(1) + mcos(piOverSpacing * xi)) : Real(0);
     }
 
-    // Adds the force per unit mass on a fluid particle at offset d from a boundary particle with normal n.
-    SPH_HD SPH_INLINE void accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n,
-                                      Vec<Real, Dim>& acceleration) const {
+    // eps(z) for a fluid particle at x (per particle, hoisted out of the neighbour loop).
+    SPH_HD SPH_INLINE Real depthFactor(const Vec<Real, Dim>& x) const {
+        const Real z = dot(x, up) - stillWaterLevel;
+        if (z >= Real(0)) return Real(0.02);
+        return mmin(-z * invDepth, Real(1)) + Real(0.02);
+    }
+
+    // Adds the force per unit mass on a fluid particle at offset d from a boundary particle with normal n;
+    // u is the fluid velocity relative to the wall and depthEps = depthFactor(x).
+    SPH_HD SPH_INLINE void accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n, const Vec<Real, Dim>& u,
+                                      Real depthEps, Vec<Real, Dim>& acceleration) const {
         const Real psi = dot(d, n);
         Real q = mabs(psi) * invTwoH;
         if (q >= Real(1)) return;
@@ -48,8 +64,10 @@ struct RepulsiveWall {
         }
         if (weight == Real(0)) return;
         q = mmax(q, Real(qMin));
+        const Real uPerp = dot(u, n);
+        const Real approach = uPerp < Real(0) ? mmin(-uPerp * twentyOverC0, Real(1)) : Real(0);
         const Real R = A * (Real(1) - q) / msqrt(q);
-        acceleration += (R * weight) * n;
+        acceleration += (R * weight * (depthEps + approach)) * n;
     }
 };
 

@@ -165,6 +165,17 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
                     s.density.push_back(eos.density(p.chi + p.rho0 * g * (top - height(x))));
                 }
     }
+    // Still-water level and depth for the wall force scaling: the highest fluid top and the fluid's
+    // vertical extent.
+    double lowest = 1e300;
+    p.stillWaterLevel = -1e300;
+    for (std::size_t i = 0; i < s.fluidCount(); ++i) {
+        double x[3] = {0, 0, 0};
+        for (int d = 0; d < dim; ++d) x[d] = s.position[d][i];
+        lowest = std::min(lowest, height(x) - 0.5 * p.dp);
+        p.stillWaterLevel = std::max(p.stillWaterLevel, height(x) + 0.5 * p.dp);
+    }
+    p.stillWaterDepth = p.stillWaterLevel - lowest;
     if (s.fluidCount() == 0)
         throw FatalError(where(path, fluid.line()) + "no fluid particles: every fluid block is empty at dp = " +
                          std::to_string(p.dp) + " (or covered by a body)");

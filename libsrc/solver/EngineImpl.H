@@ -24,9 +24,15 @@ public:
         pair_ = FluidPair<Real, Dim, Kernel, Viscous>{kernel_, Real(p.mass), Real(p.h), Real(p.tau),
                                                        Real(p.epsilon * p.h * p.h)};
         const double c0 = p.soundSpeed();
+        const double g = p.gravityMagnitude();
+        for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -p.gravity[d] / g : 0.0;
         wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionCoefficient * c0 * c0 / p.h), Real(0.5 / p.h),
-                                         Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing)};
-        for (int d = 0; d < Dim; ++d) gravity_[d] = Real(p.gravity[d]);
+                                         Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing),
+                                         Real(p.stillWaterLevel), Real(1.0 / p.stillWaterDepth), Real(20.0 / c0), {}};
+        for (int d = 0; d < Dim; ++d) {
+            gravity_[d] = Real(p.gravity[d]);
+            wall_.up[d] = Real(up_[d]);
+        }
         // Cells a hair wider than 2h, so rounding in the cell index never hides a pair inside the support.
         cellSize_ = 2.0 * p.h * (1.0 + 1e-6);
         grid_ = CellGrid<Real, Dim>::covering(p.domainMin, p.domainMax, cellSize_);
@@ -163,7 +169,11 @@ private:
         SolidView<Real, Dim> s = solidView_;
         for (std::size_t b = 0; b < heights.size(); ++b) {
             const double shift = heights[b] - params_.bodies[b].initialHeight;
-            for (int d = 0; d < Dim; ++d) s.group[b + 1].displacement[d] = Real(shift * up_[d]);
+            const double speed = params_.bodies[b].heightRate(heights[b]);
+            for (int d = 0; d < Dim; ++d) {
+                s.group[b + 1].displacement[d] = Real(shift * up_[d]);
+                s.group[b + 1].velocity[d] = Real(speed * up_[d]);
+            }
         }
         B::forEach(n_, EvaluateRates<Real, Dim, Kernel, Viscous, Bodies>{
                            view(), grid_, cellStart_.data(), s, pair_, wall_, Real(4 * params_.h * params_.h), gravity_});
@@ -177,9 +187,6 @@ private:
         if (groups > maxSolidGroups)
             throw FatalError("at most " + std::to_string(maxSolidGroups - 1) + " moving bodies are supported");
         if (!Bodies && groups > 1) throw FatalError("internal: engine without bodies given a case with bodies");
-        const double g = params_.gravityMagnitude();
-        for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -params_.gravity[d] / g : 0.0;
-
         solidHost_ = CaseState();
         std::vector<int> groupCellStart;
         SolidView<Real, Dim> view{};
@@ -214,6 +221,7 @@ private:
             for (int c = 0; c <= cells; ++c) groupCellStart.push_back(offset + start.data()[c]);
             view.group[group].grid = grid;
             view.group[group].displacement = Vec<Real, Dim>::zero();
+            view.group[group].velocity = Vec<Real, Dim>::zero();
         }
         for (int d = 0; d < Dim; ++d) {
             B::upload(solidX_[d], converted(solidHost_.solidPosition[d]));

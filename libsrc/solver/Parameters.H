@@ -20,6 +20,8 @@ struct PhysicsParameters {
     double tau = 0.01, epsilon = 0.01;
     double repulsionCoefficient = 0.01;  // A = coefficient c0^2 / h
     double solidSpacing = 0;             // boundary particle spacing (Monaghan-Kos db)
+    double stillWaterLevel = 0;          // height of the initial free surface (Monaghan-Kos eps(z))
+    double stillWaterDepth = 1;          // h0: initial depth of the fluid
     std::vector<BodyMotion> bodies;
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)

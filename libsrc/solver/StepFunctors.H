@@ -35,6 +35,7 @@ struct SolidGroupView {
     CellGrid<Real, Dim> grid;
     const int* cellStart;
     Vec<Real, Dim> displacement;
+    Vec<Real, Dim> velocity;
 };
 
 constexpr int maxSolidGroups = 5;  // the walls and up to four moving bodies
@@ -120,14 +121,17 @@ struct EvaluateRates {
         });
 
         const int groups = Bodies ? s.groups : 1;
+        const Real depthEps = wall.depthFactor(pi.x);
         for (int g = 0; g < groups; ++g) {
             const SolidGroupView<Real, Dim>& group = s.group[g];
             const Vec<Real, Dim> xg = pi.x - group.displacement;
+            const Vec<Real, Dim> ug = pi.u - group.velocity;
             int cg[Dim];
             group.grid.coords(xg, cg);
             group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
                 for (int k = begin; k < end; ++k)
-                    wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), acceleration);
+                    wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), ug, depthEps,
+                                    acceleration);
             });
         }
 
