@@ -1,0 +1,40 @@
+// Helpers shared by the test files: temporary case folders written from dictionary text, running the
+// applications and capturing their output and exit code, and hashing a case's results.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sphtest {
+
+// A fresh, empty directory under the system temp dir (removed by the caller's TempDir destructor).
+struct TempDir {
+    explicit TempDir(const std::string& tag);
+    ~TempDir();
+    std::string path;
+};
+
+void writeFile(const std::string& path, const std::string& text);
+std::string readFile(const std::string& path);
+
+// A small 2D hydrostatic tank case (fluid width x depth in a tank), every dictionary written.
+void writeTankCase(const std::string& caseDir, double dp = 0.02, double width = 0.4, double depth = 0.2,
+                   double endTime = 0.1, double writeInterval = 0.05, const std::string& precision = "double");
+
+// The Scott Russell tutorial's dictionaries copied into caseDir, with controlDict endTime/writeInterval replaced.
+void copyTutorial(const std::string& name, const std::string& caseDir, double endTime, double writeInterval);
+
+// Replace the first line starting with `key` in a dictionary file by "key value;".
+void setEntry(const std::string& path, const std::string& key, const std::string& value);
+
+struct RunResult {
+    int exitCode;
+    std::string output;  // stdout and stderr together
+};
+// Runs an application from the build's bin directory with arguments (a shell-quoted string).
+RunResult runApp(const std::string& app, const std::string& args);
+
+// A digest of every regular file under the case's time directories, constant/ and the .pvd: used to
+// prove that a rejected command left every result untouched.
+std::string resultsDigest(const std::string& caseDir);
+
+} // namespace sphtest

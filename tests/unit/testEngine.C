@@ -1,0 +1,158 @@
+// The generic engine on the CPU backend: conservation, the moving body's motion law, determinism.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
+#include "bodies/BodyMotion.H"
+#include "solver/Engine.H"
+
+using namespace sph;
+
+namespace {
+
+// A free fluid block (no walls, no gravity) with random velocities: only internal forces act.
+PhysicsParameters freeBlockParameters(int dim) {
+    PhysicsParameters p;
+    p.dimension = dim;
+    p.dp = 0.01;
+    p.h = 1.3 * p.dp;
+    p.rho0 = 1000;
+    p.gamma = 7;
+    p.P0 = 1000 * 20 * 20 / 7.0;
+    p.mass = p.rho0 * std::pow(p.dp, dim);
+    p.solidSpacing = p.dp;
+    p.tau = 0.05;
+    for (int d = 0; d < 3; ++d) {
+        p.domainMin[d] = -0.5;
+        p.domainMax[d] = 0.5;
+    }
+    return p;
+}
+
+CaseState freeBlock(int dim, int perSide, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.5, 0.5), rho(995, 1005);
+    CaseState s;
+    s.dimension = dim;
+    int id = 0;
+    for (int k = 0; k < (dim == 3 ? perSide : 1); ++k)
+        for (int j = 0; j < perSide; ++j)
+            for (int i = 0; i < perSide; ++i) {
+                const int idx[3] = {i, j, k};
+                for (int d = 0; d < dim; ++d) {
+                    s.position[d].push_back(0.01 * (idx[d] - perSide / 2) + 0.001 * u(rng));
+                    s.velocity[d].push_back(u(rng));
+                }
+                s.density.push_back(rho(rng));
+                s.fluidId.push_back(id++);
+            }
+    return s;
+}
+
+void momentum(const CaseState& s, double m[3]) {
+    for (int d = 0; d < 3; ++d) {
+        m[d] = 0;
+        for (std::size_t i = 0; i < s.fluidCount() && d < s.dimension; ++i) m[d] += s.velocity[d][i];
+    }
+}
+
+void checkMomentum(int dim, int perSide) {
+    const PhysicsParameters p = freeBlockParameters(dim);
+    CaseState s = freeBlock(dim, perSide, 7);
+    double before[3], after[3];
+    momentum(s, before);
+    auto engine = makeHostEngine(8, p);
+    engine->upload(s);
+    TimeStepControl control;
+    double maxSpeedChange = 0;
+    for (int n = 0; n < 20; ++n) engine->step(control, 1e9);
+    engine->download(s);
+    momentum(s, after);
+    double scale = 0;
+    for (std::size_t i = 0; i < s.fluidCount(); ++i)
+        for (int d = 0; d < dim; ++d) scale += std::abs(s.velocity[d][i]);
+    for (int d = 0; d < dim; ++d) {
+        maxSpeedChange = std::max(maxSpeedChange, std::abs(after[d] - before[d]));
+        EXPECT_NEAR(after[d], before[d], 1e-12 * scale) << "component " << d;
+    }
+    // The forces did act: the velocities changed substantially.
+    CaseState initial = freeBlock(dim, perSide, 7);
+    double changed = 0;
+    for (std::size_t i = 0; i < s.fluidCount(); ++i) changed += std::abs(s.velocity[0][i] - initial.velocity[0][i]);
+    EXPECT_GT(changed, 1e-3 * scale);
+}
+
+} // namespace
+
+TEST(Engine, FreeFluidBlockConservesMomentum2D) { checkMomentum(2, 30); }
+TEST(Engine, FreeFluidBlockConservesMomentum3D) { checkMomentum(3, 10); }
+
+TEST(Engine, ReproducibleRunToRun) {
+    const PhysicsParameters p = freeBlockParameters(2);
+    CaseState a = freeBlock(2, 20, 3), b = a;
+    TimeStepControl control;
+    for (CaseState* s : {&a, &b}) {
+        auto engine = makeHostEngine(4, p);
+        engine->upload(*s);
+        for (int n = 0; n < 10; ++n) engine->step(control, 1e9);
+        engine->download(*s);
+    }
+    EXPECT_EQ(a.position[0], b.position[0]);
+    EXPECT_EQ(a.velocity[1], b.velocity[1]);
+    EXPECT_EQ(a.density, b.density);
+    EXPECT_EQ(a.time, b.time);
+}
+
+TEST(Engine, MovingBodyFollowsScottRussellLaw) {
+    // A body with no fluid nearby: its height must follow seed Eq. 12, dY/dt = -A sqrt(g d) (Y/d) sqrt(1 - Y/d),
+    // here compared with a fine RK4 integration of the same ODE.
+    PhysicsParameters p = freeBlockParameters(2);
+    BodyMotion m;
+    m.A = 0.7;
+    m.depth = 0.21;
+    m.bottom = -0.5;
+    m.gravity = 9.81;
+    m.initialHeight = 0.205;
+    p.bodies.push_back(m);
+    p.gravity[1] = -9.81;
+    CaseState s = freeBlock(2, 4, 1);
+    for (double x : {0.3, 0.31, 0.32}) {
+        s.solidPosition[0].push_back(x);
+        s.solidPosition[1].push_back(-0.5 + 0.205);
+        s.solidNormal[0].push_back(0);
+        s.solidNormal[1].push_back(-1);
+        s.solidBody.push_back(0);
+        s.solidId.push_back(100 + static_cast<int>(s.solidId.size()));
+    }
+    s.bodyHeight = {m.initialHeight};
+    auto engine = makeHostEngine(8, p);
+    engine->upload(s);
+    TimeStepControl control;
+    control.maxDeltaT = 1e-3;
+    while (engine->time() < 0.5) engine->step(control, 0.5);
+    engine->download(s);
+
+    double y = m.initialHeight, t = 0;
+    const double dt = 1e-5;
+    auto f = [&](double Y) { return m.heightRate(Y); };
+    while (t < 0.5 - 1e-12) {
+        const double k1 = f(y), k2 = f(y + 0.5 * dt * k1), k3 = f(y + 0.5 * dt * k2), k4 = f(y + dt * k3);
+        y += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        t += dt;
+    }
+    ASSERT_EQ(s.bodyHeight.size(), 1u);
+    EXPECT_NEAR(s.bodyHeight[0], y, 1e-6);
+    EXPECT_LT(s.bodyHeight[0], 0.9 * m.initialHeight);  // it fell
+    // The law itself: V = A sqrt(g d) (Y/d) sqrt(1 - Y/d).
+    EXPECT_NEAR(-m.heightRate(0.105), 0.7 * std::sqrt(9.81 * 0.21) * 0.5 * std::sqrt(0.5), 1e-12);
+}
+
+TEST(TimeStep, CflLimitsGrowthAndWriteLanding) {
+    TimeStepControl c;
+    c.maxCFL = 0.2;
+    const double h = 0.013;
+    EXPECT_NEAR(c.choose(h, 20, 0, 0, 1), 0.2 * h / 20, 1e-15);
+    EXPECT_NEAR(c.choose(h, 1e-9, 100, 0, 1), 0.2 * std::sqrt(h / 100), 1e-15);
+    EXPECT_NEAR(c.choose(h, 20, 0, 1e-5, 1), 1.2e-5, 1e-18);          // growth at most 20%
+    EXPECT_DOUBLE_EQ(c.choose(h, 20, 0, 0, 1e-4), 1e-4);               // lands on the write time
+    EXPECT_DOUBLE_EQ(c.choose(h, 20, 0, 0, 1.5 * 0.2 * h / 20), 0.75 * 0.2 * h / 20);  // two even steps
+}

@@ -1,0 +1,101 @@
+// Kernels, equation of state and pair terms: normalisation, gradients, symmetry.
+#include <gtest/gtest.h>
+#include <cmath>
+#include "eos/Tait.H"
+#include "interactions/FluidPair.H"
+#include "kernels/CubicSpline.H"
+#include "kernels/WendlandC2.H"
+
+using namespace sph;
+
+namespace {
+
+// Sum of W dV over a fine lattice around the origin: the kernel's integral.
+template <class K, int Dim>
+double latticeIntegral(const K& k, double h, double spacing) {
+    const int n = static_cast<int>(std::ceil(2 * h / spacing)) + 1;
+    double sum = 0;
+    for (int i = -n; i <= n; ++i)
+        for (int j = -n; j <= n; ++j)
+            for (int l = (Dim == 3 ? -n : 0); l <= (Dim == 3 ? n : 0); ++l) {
+                const double r = spacing * std::sqrt(double(i * i + j * j + l * l));
+                sum += k.value(r) * std::pow(spacing, Dim);
+            }
+    return sum;
+}
+
+template <class K, int Dim>
+void checkKernel(double h) {
+    const K k(h);
+    EXPECT_NEAR((latticeIntegral<K, Dim>(k, h, h / 20)), 1.0, 2e-3) << K::name << " " << Dim << "D";
+    EXPECT_NEAR(k.value(2 * h), 0.0, 1e-12 * k.value(0));
+    EXPECT_EQ(k.gradFactor(2 * h * 1.0001), 0.0);
+    // gradFactor is (dW/dr)/r: compare with a central difference of the value.
+    for (double q : {0.3, 0.9, 1.1, 1.7}) {
+        const double r = q * h, e = 1e-6 * h;
+        const double dWdr = (k.value(r + e) - k.value(r - e)) / (2 * e);
+        EXPECT_NEAR(k.gradFactor(r) * r, dWdr, 1e-6 * std::abs(dWdr) + 1e-9) << K::name << " q=" << q;
+    }
+    // Zero-sum gradient over a symmetric lattice of neighbours.
+    double sum[3] = {0, 0, 0};
+    const double dp = h / 1.3;
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -3; j <= 3; ++j)
+            for (int l = (Dim == 3 ? -3 : 0); l <= (Dim == 3 ? 3 : 0); ++l) {
+                const double x[3] = {i * dp, j * dp, l * dp};
+                const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+                for (int d = 0; d < 3; ++d) sum[d] += x[d] * k.gradFactor(r);
+            }
+    for (double s : sum) EXPECT_NEAR(s, 0.0, 1e-9 / std::pow(h, Dim + 1));
+}
+
+} // namespace
+
+TEST(Kernel, CubicSpline2D) { checkKernel<CubicSpline<double, 2>, 2>(0.013); }
+TEST(Kernel, CubicSpline3D) { checkKernel<CubicSpline<double, 3>, 3>(0.04); }
+TEST(Kernel, WendlandC2_2D) { checkKernel<WendlandC2<double, 2>, 2>(0.013); }
+TEST(Kernel, WendlandC2_3D) { checkKernel<WendlandC2<double, 3>, 3>(0.04); }
+
+TEST(Kernel, CubicSplineMatchesSeedEquation3) {
+    // Seed Eq. 3 with beta = 0.7 pi h^2 in 2D.
+    const double h = 0.02, beta = 0.7 * M_PI * h * h;
+    const CubicSpline<double, 2> k(h);
+    EXPECT_NEAR(k.value(0.5 * h), (1 - 1.5 * 0.25 + 0.75 * 0.125) / beta, 1e-9);
+    EXPECT_NEAR(k.value(1.5 * h), 0.25 * 0.125 / beta, 1e-9);
+}
+
+TEST(EquationOfState, TaitPressureAndSoundSpeed) {
+    const double rho0 = 1000, c0 = 20, gamma = 7, P0 = rho0 * c0 * c0 / gamma, chi = 50;
+    const Tait<double> eos(rho0, P0, gamma, chi);
+    EXPECT_DOUBLE_EQ(eos.pressure(rho0), chi);
+    EXPECT_NEAR(eos.pressure(1.01 * rho0), P0 * (std::pow(1.01, 7) - 1) + chi, 1e-9);
+    EXPECT_NEAR(eos.soundSpeed(rho0), c0, 1e-12);  // seed Eq. 11
+    // c^2 = dP/drho at any density.
+    const double rho = 1020, e = 1e-4;
+    const double dPdrho = (eos.pressure(rho + e) - eos.pressure(rho - e)) / (2 * e);
+    EXPECT_NEAR(eos.soundSpeed(rho) * eos.soundSpeed(rho), dPdrho, 1e-6 * dPdrho);
+    EXPECT_NEAR(eos.density(eos.pressure(1013.0)), 1013.0, 1e-9);
+    // Float evaluation agrees with double to float precision.
+    const Tait<float> eosF(rho0, P0, gamma, chi);
+    EXPECT_NEAR(eosF.pressure(1010.f), eos.pressure(1010.0), 1e-5 * eos.pressure(1010.0));
+}
+
+TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
+    using Pair = FluidPair<double, 2, CubicSpline<double, 2>, true>;
+    const double h = 0.013;
+    const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0.05, 0.01 * h * h};
+    Pair::Particle a{{{0.1, 0.2}}, {{0.3, -0.1}}, 1003, 420, 20.3};
+    Pair::Particle b{{{0.111, 0.207}}, {{-0.2, 0.05}}, 998, -30, 19.9};
+    Vec<double, 2> rab = a.x - b.x, rba = b.x - a.x;
+    double dA = 0, dB = 0;
+    Vec<double, 2> accA = Vec<double, 2>::zero(), accB = Vec<double, 2>::zero();
+    pair.accumulate(a, b, rab, dot(rab, rab), dA, accA);
+    pair.accumulate(b, a, rba, dot(rba, rba), dB, accB);
+    // Equal masses: the accelerations are exactly opposite.
+    EXPECT_EQ(accA[0], -accB[0]);
+    EXPECT_EQ(accA[1], -accB[1]);
+    EXPECT_NE(accA[0], 0.0);
+    // Approaching particles (u_ab . r_ab < 0) compress: density rises on both.
+    EXPECT_GT(dA, 0.0);
+    EXPECT_GT(dB, 0.0);
+}
