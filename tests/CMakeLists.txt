@@ -11,11 +11,14 @@ target_compile_definitions(sphUnitTests PRIVATE
   SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(sphUnitTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
-file(GLOB gpuSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.C)
-if(gpuSources)
+# The GPU tests need the CUDA runtime for their device-memory helper: built only with CUDA on.
+file(GLOB gpuSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.C ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cu)
+if(SPH_HAVE_CUDA)
+  list(FILTER gpuSources EXCLUDE REGEX "\\.cu$")
   set_source_files_properties(${gpuSources} PROPERTIES LANGUAGE CXX)
-  add_executable(sphGpuTests ${gpuSources})
-  target_link_libraries(sphGpuTests PRIVATE sph GTest::gtest GTest::gtest_main)
+  list(APPEND gpuSources ${CMAKE_CURRENT_SOURCE_DIR}/gpu/DeviceMemory.cu)
+  add_executable(sphGpuTests ${gpuSources} ${CMAKE_CURRENT_SOURCE_DIR}/unit/TestSupport.C)
+  target_link_libraries(sphGpuTests PRIVATE sph GTest::gtest GTest::gtest_main CUDA::cudart)
   target_compile_definitions(sphGpuTests PRIVATE
     SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(sphGpuTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)

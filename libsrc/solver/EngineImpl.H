@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <utility>
+#include "backends/HostBackend.H"
 #include "bodies/BodyMotion.H"
 #include "core/FatalError.H"
 #include "solver/Engine.H"
@@ -39,6 +40,22 @@ public:
     }
 
     void upload(const CaseState& s) override {
+        try {
+            uploadState(s);
+        } catch (const FatalError& e) {
+            const std::size_t n = s.fluidCount() + s.solidCount();
+            throw FatalError(std::string(e.what()) + "\nwhile loading " + std::to_string(s.fluidCount()) + " fluid and " +
+                             std::to_string(s.solidCount()) + " boundary particles: about " +
+                             std::to_string(bytesPerFluidParticle() * s.fluidCount() + 3 * Dim * 8 * n) +
+                             " bytes of " + B::name + " memory needed");
+        }
+    }
+
+    // Bytes held per fluid particle: 5 Dim + 5 reals and 4 ints (see the members).
+    static constexpr std::size_t bytesPerFluidParticle() { return (5 * Dim + 5) * sizeof(Real) + 4 * sizeof(int); }
+
+private:
+    void uploadState(const CaseState& s) {
         time_ = s.time;
         previousDeltaT_ = s.previousDeltaT;
         step_ = s.step;
@@ -56,6 +73,7 @@ public:
         uploadSolids(s);
     }
 
+public:
     void download(CaseState& s) const override {
         s.dimension = Dim;
         s.precisionBytes = sizeof(Real);
@@ -205,7 +223,7 @@ private:
                 for (int d = 0; d < Dim; ++d) x[d] = Real(s.solidPosition[d][members[m]]);
                 key[m] = grid.clampedIndex(x);
             }
-            typename HostBackend::template Array<int> order, start;
+            HostBackend::Array<int> order, start;
             HostBackend::sortByKey(static_cast<int>(members.size()), cells, key.data(), order, start);
             const int offset = static_cast<int>(solidHost_.solidBody.size());
             for (std::size_t m = 0; m < members.size(); ++m) {

@@ -1,6 +1,7 @@
 #include "TestSupport.H"
 #include <sys/wait.h>
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,11 @@ std::string readFile(const std::string& path) {
     return s.str();
 }
 
+std::string testBackend() {
+    const char* b = std::getenv("SPH_TEST_BACKEND");
+    return b && *b ? b : "cpu";
+}
+
 static std::string header(const std::string& location, const std::string& object) {
     return "FoamFile\n{\n    format ascii;\n    class dictionary;\n    location \"" + location + "\";\n    object " +
            object + ";\n}\n";
@@ -47,7 +53,7 @@ void writeTankCase(const std::string& c, double dp, double width, double depth, 
     std::ostringstream control, make;
     control << header("system", "controlDict") << "application sphSolve;\nstartFrom latestTime;\nstartTime 0;\nendTime "
             << endTime << ";\nwriteInterval " << writeInterval << ";\nmaxCFL 0.2;\nprecision " << precision
-            << ";\nbackend cpu;\n";
+            << ";\nbackend " << testBackend() << ";\n";
     writeFile(c + "/system/controlDict", control.str());
     writeFile(c + "/system/sphSchemes", header("system", "sphSchemes") +
                                             "kernel cubicSpline;\nviscosity artificial;\nartificialCoeffs { tau 0.05; "
@@ -75,7 +81,7 @@ void copyTutorial(const std::string& name, const std::string& caseDir, double en
     w << writeInterval;
     setEntry(caseDir + "/system/controlDict", "endTime", e.str());
     setEntry(caseDir + "/system/controlDict", "writeInterval", w.str());
-    setEntry(caseDir + "/system/controlDict", "backend", "cpu");
+    setEntry(caseDir + "/system/controlDict", "backend", testBackend());
 }
 
 void setEntry(const std::string& path, const std::string& key, const std::string& value) {

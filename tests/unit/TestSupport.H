@@ -13,6 +13,10 @@ struct TempDir {
     std::string path;
 };
 
+// The backend the application tests write into controlDict: $SPH_TEST_BACKEND (cpu when unset), so
+// tests/gpu/run.sh can run the same suite on the CUDA backend.
+std::string testBackend();
+
 void writeFile(const std::string& path, const std::string& text);
 std::string readFile(const std::string& path);
 

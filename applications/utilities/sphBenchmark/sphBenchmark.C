@@ -1,1 +1,39 @@
-int main(){return 0;}
+/*---------------------------------------------------------------------------*\
+Application
+    sphBenchmark
+
+Description
+    Speed of the solver on a case's geometry at several resolutions, precisions, backends and thread
+    counts: builds the particles in memory (as sphMakeCase would, nothing is written to the case),
+    times a number of RK2 steps, and prints a table (and writes a CSV) of wall time, ms per step,
+    particle-steps per second, ms per step per million particles, pair interactions per second and
+    memory per particle. A benchmark program, not a test.
+
+Usage
+    sphBenchmark -case dir [-dp 0.02,0.01] [-precision float,double] [-backend cpu,cuda]
+                 [-threads 1,2] [-steps 200] [-csv file]
+\*---------------------------------------------------------------------------*/
+#include "caseio/ArgList.H"
+#include "core/FatalError.H"
+#include "solver/Benchmark.H"
+
+static int sphBenchmark(int argc, char** argv) {
+    const sph::ArgList args(argc, argv, "Times RK2 steps of a case's geometry; prints a table and writes a CSV.",
+                            {{"dp", "list", "Particle spacings, comma-separated (default: the dictionary's)"},
+                             {"precision", "list", "float,double (default both)"},
+                             {"backend", "list", "cpu,cuda (default: cpu, and cuda when a device is present)"},
+                             {"threads", "list", "OpenMP thread counts for the cpu backend (default: all cores)"},
+                             {"steps", "n", "Timed steps per configuration (default 200)"},
+                             {"csv", "file", "Append the rows to this CSV file"}});
+    sph::BenchmarkOptions o;
+    o.caseDir = args.caseDir();
+    if (args.found("dp")) o.dp = sph::parseList(args.value("dp"));
+    if (args.found("precision")) o.precisions = sph::parseWords(args.value("precision"));
+    if (args.found("backend")) o.backends = sph::parseWords(args.value("backend"));
+    if (args.found("threads")) for (double t : sph::parseList(args.value("threads"))) o.threads.push_back(int(t));
+    if (args.found("steps")) o.steps = static_cast<int>(args.scalar("steps"));
+    if (args.found("csv")) o.csv = args.value("csv");
+    return sph::runBenchmark(o);
+}
+
+int main(int argc, char** argv) { return sph::runGuarded(sphBenchmark, argc, argv); }

@@ -1,0 +1,214 @@
+// The CUDA backend: device arrays, one thread per particle for every functor of the step, a max
+// reduction for the CFL condition, and a stable radix sort (cub) for the cell list. Same interface as
+// backends/HostBackend.H; the generic engine runs unchanged on either. Every call and launch is checked.
+#pragma once
+#include <cuda_runtime.h>
+#include <cub/cub.cuh>
+#include <cstddef>
+#include <cstring>
+#include <string>
+#include <vector>
+#include "core/FatalError.H"
+
+namespace sph {
+
+inline void cudaCheck(cudaError_t status, const char* what, const char* file, int line) {
+    if (status != cudaSuccess)
+        throw FatalError(std::string("CUDA error in ") + what + " (" + file + ":" + std::to_string(line) +
+                         "): " + cudaGetErrorName(status) + ": " + cudaGetErrorString(status));
+}
+#define SPH_CUDA_CHECK(call) ::sph::cudaCheck((call), #call, __FILE__, __LINE__)
+
+template <class F>
+__global__ void forEachKernel(int n, F f) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n) f(i);
+}
+
+// Non-negative IEEE values order like their bit patterns, so an integer atomicMax finds the float
+// maximum (and a NaN, whose pattern is above +inf, wins: a blow-up is never hidden).
+template <class Real>
+struct MaxBits;
+template <>
+struct MaxBits<float> {
+    using Bits = unsigned int;
+    __device__ static Bits bits(float x) { return __float_as_uint(x); }
+    static float value(Bits b) { float x; std::memcpy(&x, &b, sizeof x); return x; }
+};
+template <>
+struct MaxBits<double> {
+    using Bits = unsigned long long;
+    __device__ static Bits bits(double x) { return static_cast<Bits>(__double_as_longlong(x)); }
+    static double value(Bits b) { double x; std::memcpy(&x, &b, sizeof x); return x; }
+};
+
+template <class Real, class F>
+__global__ void max2Kernel(int n, F f, typename MaxBits<Real>::Bits* out) {
+    using Bits = typename MaxBits<Real>::Bits;
+    Bits a = 0, b = 0;
+    for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += blockDim.x * gridDim.x) {
+        Real ai, bi;
+        f(i, ai, bi);
+        a = max(a, MaxBits<Real>::bits(ai));
+        b = max(b, MaxBits<Real>::bits(bi));
+    }
+    for (int offset = 16; offset > 0; offset /= 2) {
+        a = max(a, __shfl_down_sync(0xffffffffu, a, offset));
+        b = max(b, __shfl_down_sync(0xffffffffu, b, offset));
+    }
+    if ((threadIdx.x & 31) == 0) {
+        atomicMax(out, a);
+        atomicMax(out + 1, b);
+    }
+}
+
+static __global__ void iotaKernel(int n, int* v) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n) v[i] = i;
+}
+
+// cellStart[c] = first sorted position with key >= c (a lower bound), for c = 0 .. nKeys.
+static __global__ void cellStartKernel(int n, int nKeys, const int* sortedKey, int* cellStart) {
+    const int c = blockIdx.x * blockDim.x + threadIdx.x;
+    if (c > nKeys) return;
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (sortedKey[mid] < c) lo = mid + 1;
+        else hi = mid;
+    }
+    cellStart[c] = lo;
+}
+
+struct CudaBackend {
+    static constexpr const char* name = "cuda";
+    static constexpr int blockSize = 256;
+
+    template <class T>
+    class Array {
+    public:
+        Array() = default;
+        Array(const Array&) = delete;
+        Array& operator=(const Array&) = delete;
+        ~Array() { if (data_) cudaFree(data_); }
+        void resize(std::size_t n) {
+            if (n == size_) return;
+            if (data_) SPH_CUDA_CHECK(cudaFree(data_));
+            data_ = nullptr;
+            size_ = 0;
+            if (n == 0) return;
+            const cudaError_t status = cudaMalloc(&data_, n * sizeof(T));
+            if (status != cudaSuccess) {
+                cudaGetLastError();
+                std::size_t freeBytes = 0, totalBytes = 0;
+                cudaMemGetInfo(&freeBytes, &totalBytes);
+                data_ = nullptr;
+                throw FatalError("out of device memory: cannot allocate " + std::to_string(n * sizeof(T)) +
+                                 " bytes (" + std::to_string(freeBytes) + " of " + std::to_string(totalBytes) +
+                                 " bytes free)");
+            }
+            size_ = n;
+        }
+        std::size_t size() const { return size_; }
+        T* data() { return data_; }
+        const T* data() const { return data_; }
+        void swap(Array& other) {
+            std::swap(data_, other.data_);
+            std::swap(size_, other.size_);
+        }
+        std::size_t bytes() const { return size_ * sizeof(T); }
+    private:
+        T* data_ = nullptr;
+        std::size_t size_ = 0;
+    };
+
+    template <class F>
+    static void forEach(int n, const F& f) {
+        if (n <= 0) return;
+        forEachKernel<<<(n + blockSize - 1) / blockSize, blockSize>>>(n, f);
+        SPH_CUDA_CHECK(cudaGetLastError());
+    }
+
+    template <class Real, class F>
+    static void max2(int n, const F& f, Real& maxA, Real& maxB) {
+        using Bits = typename MaxBits<Real>::Bits;
+        Array<Bits>& out = scratch().template maxima<Bits>();
+        SPH_CUDA_CHECK(cudaMemsetAsync(out.data(), 0, 2 * sizeof(Bits)));
+        if (n > 0) {
+            const int blocks = std::min((n + blockSize - 1) / blockSize, 4 * 132);
+            max2Kernel<Real><<<blocks, blockSize>>>(n, f, out.data());
+            SPH_CUDA_CHECK(cudaGetLastError());
+        }
+        Bits host[2];
+        SPH_CUDA_CHECK(cudaMemcpy(host, out.data(), sizeof host, cudaMemcpyDeviceToHost));
+        maxA = MaxBits<Real>::value(host[0]);
+        maxB = MaxBits<Real>::value(host[1]);
+    }
+
+    // Stable radix sort of (key, index) pairs: ties keep index order, exactly as the host's counting sort,
+    // so both backends visit neighbours in the same order.
+    static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart) {
+        Scratch& s = scratch();
+        order.resize(n);
+        cellStart.resize(std::size_t(nKeys) + 1);
+        s.index.resize(n);
+        s.sortedKey.resize(n);
+        if (n > 0) {
+            iotaKernel<<<(n + blockSize - 1) / blockSize, blockSize>>>(n, s.index.data());
+            SPH_CUDA_CHECK(cudaGetLastError());
+            int bits = 1;
+            while ((1 << bits) <= nKeys && bits < 31) ++bits;
+            std::size_t tempBytes = 0;
+            SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, tempBytes, key, s.sortedKey.data(), s.index.data(),
+                                                           order.data(), n, 0, bits));
+            if (tempBytes > s.temp.size()) s.temp.resize(tempBytes);
+            SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(s.temp.data(), tempBytes, key, s.sortedKey.data(),
+                                                           s.index.data(), order.data(), n, 0, bits));
+        }
+        cellStartKernel<<<(nKeys + 1 + blockSize - 1) / blockSize, blockSize>>>(n, nKeys, s.sortedKey.data(),
+                                                                               cellStart.data());
+        SPH_CUDA_CHECK(cudaGetLastError());
+    }
+
+    template <class T>
+    static void upload(Array<T>& a, const std::vector<T>& host) {
+        a.resize(host.size());
+        if (!host.empty())
+            SPH_CUDA_CHECK(cudaMemcpy(a.data(), host.data(), host.size() * sizeof(T), cudaMemcpyHostToDevice));
+    }
+    template <class T>
+    static void download(const Array<T>& a, std::vector<T>& host) {
+        host.resize(a.size());
+        if (a.size()) SPH_CUDA_CHECK(cudaMemcpy(host.data(), a.data(), a.size() * sizeof(T), cudaMemcpyDeviceToHost));
+    }
+
+    static std::size_t scratchBytes() {
+        const Scratch& s = scratch();
+        return s.index.bytes() + s.sortedKey.bytes() + s.temp.bytes();
+    }
+
+private:
+    struct Scratch {
+        Array<int> index, sortedKey;
+        Array<char> temp;
+        Array<unsigned int> max32;
+        Array<unsigned long long> max64;
+        template <class Bits>
+        Array<Bits>& maxima() {
+            if constexpr (sizeof(Bits) == 4) {
+                max32.resize(2);
+                return max32;
+            } else {
+                max64.resize(2);
+                return max64;
+            }
+        }
+    };
+    // One scratch set per process (the solver runs one engine at a time on one device).
+    static Scratch& scratch() {
+        static Scratch* s = new Scratch();  // never destroyed: freeing after the CUDA runtime shut down fails
+        return *s;
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,128 @@
+#include "post/SolitaryWave.H"
+#include <algorithm>
+#include <cmath>
+#include <Eigen/Dense>
+#include "core/FatalError.H"
+#include "caseio/TimeDirectories.H"
+
+namespace sph {
+
+double SolitaryWave::speed() const { return std::sqrt(gravity * (depth + amplitude)); }
+
+double SolitaryWave::elevation(double x) const {
+    const double k = std::sqrt(3 * amplitude / (4 * depth * depth * depth));
+    const double s = 1 / std::cosh(k * (x - crest));
+    return amplitude * s * s;
+}
+
+double SolitaryWaveModel::crestAt(double t, double a) const {
+    if (crest == Crest::moving) return crestOrigin + std::sqrt(gravity * (depth + a)) * t;
+    if (crest == Crest::table) {
+        const double tol = 1e-9 * std::max(1.0, std::abs(t));
+        if (crestTable.empty() || t < crestTable.front().first - tol || t > crestTable.back().first + tol)
+            throw FatalError("solitary wave: the crest table does not cover time " + timeName(t));
+        for (std::size_t k = 1; k < crestTable.size(); ++k) {
+            const auto& [t0, x0] = crestTable[k - 1];
+            const auto& [t1, x1] = crestTable[k];
+            if (t <= t1 + tol) return t1 > t0 ? x0 + (x1 - x0) * std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : x1;
+        }
+        return crestTable.front().second;  // a table of one entry, at t
+    }
+    throw FatalError("solitary wave: the crest position is fitted, not given");
+}
+
+namespace {
+
+// The wave for the free parameters q: q = (a, x_c), (a), (x_c) or () as the model fits them.
+SolitaryWave waveFor(const SolitaryWaveModel& m, double t, const Eigen::VectorXd& q) {
+    SolitaryWave w;
+    w.depth = m.depth;
+    w.gravity = m.gravity;
+    w.amplitude = m.fitAmplitude ? q[0] : m.amplitude;
+    w.crest = m.crest == SolitaryWaveModel::Crest::fit ? q[q.size() - 1] : m.crestAt(t, w.amplitude);
+    return w;
+}
+
+Eigen::VectorXd residuals(const SolitaryWave& w, const std::vector<ElevationSample>& samples) {
+    Eigen::VectorXd r(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) r[i] = w.elevation(samples[i].x) - samples[i].eta;
+    return r;
+}
+
+} // namespace
+
+SolitaryWave fitSolitaryWave(const SolitaryWaveModel& m, double t, const std::vector<ElevationSample>& samples) {
+    const bool fitCrest = m.crest == SolitaryWaveModel::Crest::fit;
+    const int nFree = (m.fitAmplitude ? 1 : 0) + (fitCrest ? 1 : 0);
+    if (!(m.depth > 0)) throw FatalError("solitary wave: the depth must be positive");
+    if (!m.fitAmplitude && !(m.amplitude > 0)) throw FatalError("solitary wave: the amplitude must be positive");
+    if (static_cast<int>(samples.size()) < std::max(nFree, 1))
+        throw FatalError("solitary wave at time " + timeName(t) + ": " + std::to_string(samples.size()) +
+                         " surface samples, too few to compare");
+    Eigen::VectorXd q(nFree);
+    if (nFree == 0) return waveFor(m, t, q);
+
+    // Start: the largest elevation as amplitude, and the crest at the sample position that fits best
+    // with it (a scan, so the start is near the global minimum even with splashes in the window).
+    const auto highest = std::max_element(samples.begin(), samples.end(),
+                                          [](const ElevationSample& a, const ElevationSample& b) { return a.eta < b.eta; });
+    if (m.fitAmplitude) {
+        if (!(highest->eta > 0))
+            throw FatalError("solitary wave at time " + timeName(t) +
+                             ": no surface sample above still water, so there is no wave to fit");
+        q[0] = highest->eta;
+    }
+    if (fitCrest) {
+        double bestX = highest->x, best = INFINITY;
+        for (const ElevationSample& s : samples) {
+            q[nFree - 1] = s.x;
+            const double cost = residuals(waveFor(m, t, q), samples).squaredNorm();
+            if (cost < best) best = cost, bestX = s.x;
+        }
+        q[nFree - 1] = bestX;
+    }
+
+    // Levenberg-Marquardt with a central-difference Jacobian; the amplitude must stay positive.
+    Eigen::VectorXd r = residuals(waveFor(m, t, q), samples);
+    double cost = r.squaredNorm(), damping = 1e-3;
+    for (int iteration = 0; iteration < 200; ++iteration) {
+        Eigen::MatrixXd J(samples.size(), nFree);
+        for (int k = 0; k < nFree; ++k) {
+            const double step = 1e-6 * std::max(m.depth, std::abs(q[k]));
+            Eigen::VectorXd up = q, down = q;
+            up[k] += step;
+            down[k] -= step;
+            if (m.fitAmplitude && k == 0 && down[0] <= 0) down[0] = q[0];
+            J.col(k) = (residuals(waveFor(m, t, up), samples) - residuals(waveFor(m, t, down), samples)) / (up[k] - down[k]);
+        }
+        const Eigen::MatrixXd A = J.transpose() * J;
+        const Eigen::VectorXd g = J.transpose() * r;
+        bool improved = false;
+        Eigen::VectorXd dq;
+        while (damping < 1e12) {
+            Eigen::MatrixXd Ad = A;
+            Ad.diagonal() *= 1 + damping;
+            dq = Ad.ldlt().solve(-g);
+            const Eigen::VectorXd trial = q + dq;
+            if (!(m.fitAmplitude && trial[0] <= 0)) {
+                const Eigen::VectorXd rt = residuals(waveFor(m, t, trial), samples);
+                if (rt.squaredNorm() < cost) {
+                    q = trial;
+                    r = rt;
+                    cost = rt.squaredNorm();
+                    damping = std::max(damping / 3, 1e-12);
+                    improved = true;
+                    break;
+                }
+            }
+            damping *= 4;
+        }
+        if (!improved || dq.norm() < 1e-12 * std::max(1.0, q.norm())) break;
+    }
+    const SolitaryWave w = waveFor(m, t, q);
+    if (!std::isfinite(w.amplitude) || !std::isfinite(w.crest) || !(w.amplitude > 0))
+        throw FatalError("solitary wave at time " + timeName(t) + ": the fit did not converge");
+    return w;
+}
+
+} // namespace sph

@@ -1,0 +1,150 @@
+#include "solver/Benchmark.H"
+#include <omp.h>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include "backends/HostBackend.H"
+#include "caseio/CaseSettings.H"
+#include "caseio/TimeDirectories.H"
+#include "core/FatalError.H"
+#include "grid/CellGrid.H"
+#include "setup/MakeCase.H"
+#include "solver/Engine.H"
+
+namespace sph {
+
+std::vector<double> parseList(const std::string& text) {
+    std::vector<double> values;
+    std::stringstream s(text);
+    std::string item;
+    while (std::getline(s, item, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0') throw FatalError("expected a comma-separated list of numbers, got '" + text + "'");
+        values.push_back(v);
+    }
+    return values;
+}
+
+std::vector<std::string> parseWords(const std::string& text) {
+    std::vector<std::string> words;
+    std::stringstream s(text);
+    std::string item;
+    while (std::getline(s, item, ',')) words.push_back(item);
+    return words;
+}
+
+namespace {
+
+template <int Dim>
+std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
+    const double support2 = 4 * p.h * p.h;
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::covering(p.domainMin, p.domainMax, 2 * p.h * (1 + 1e-6));
+    std::size_t total = 0;
+    for (int set = 0; set < 2; ++set) {  // 0: fluid neighbours, 1: boundary neighbours (reference positions)
+        const std::vector<double>* x = set == 0 ? s.position : s.solidPosition;
+        const int n = static_cast<int>(x[0].size());
+        std::vector<int> key(n);
+        for (int j = 0; j < n; ++j) {
+            Vec<double, Dim> v;
+            for (int d = 0; d < Dim; ++d) v[d] = x[d][j];
+            key[j] = grid.clampedIndex(v);
+        }
+        HostBackend::Array<int> order, start;
+        HostBackend::sortByKey(n, grid.cellCount(), key.data(), order, start);
+#pragma omp parallel for reduction(+ : total)
+        for (int i = 0; i < static_cast<int>(s.fluidCount()); ++i) {
+            Vec<double, Dim> xi;
+            for (int d = 0; d < Dim; ++d) xi[d] = s.position[d][i];
+            int c[Dim];
+            grid.decode(grid.clampedIndex(xi), c);
+            grid.forNeighbourRanges(c, start.data(), [&](int b, int e) {
+                for (int k = b; k < e; ++k) {
+                    const int j = order.data()[k];
+                    double r2 = 0;
+                    for (int d = 0; d < Dim; ++d) r2 += (xi[d] - x[d][j]) * (xi[d] - x[d][j]);
+                    if (r2 < support2 && !(set == 0 && j == i)) ++total;
+                }
+            });
+        }
+    }
+    return total;
+}
+
+} // namespace
+
+std::size_t countInteractions(const CaseState& s, const PhysicsParameters& p) {
+    return p.dimension == 2 ? countPairs<2>(s, p) : countPairs<3>(s, p);
+}
+
+int runBenchmark(const BenchmarkOptions& o) {
+    const std::string caseDir = checkCaseDir(o.caseDir);
+    std::vector<std::string> backends = o.backends;
+    if (backends.empty()) {
+        backends = {"cpu"};
+        if (cudaDeviceCount() > 0) backends.push_back("cuda");
+    }
+    std::vector<int> threads = o.threads;
+    if (threads.empty()) threads = {omp_get_num_procs()};
+    std::vector<double> spacings = o.dp;
+    if (spacings.empty()) spacings = {0};
+
+    const std::string device = cudaDeviceCount() > 0 ? cudaDeviceName() : "none";
+    std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
+              << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
+    const char* head = "%-8s %2s %9s %9s %-6s %-5s %3s %8s %9s %11s %9s %10s %8s\n";
+    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "thr", "wall_s", "ms/step", "ptcl-step/s",
+                "ms/step/M", "pairs/s", "B/ptcl");
+    std::ofstream csv;
+    if (!o.csv.empty()) {
+        const bool fresh = !std::ifstream(o.csv).good();
+        csv.open(o.csv, std::ios::app);
+        if (!csv) throw FatalError("cannot write " + o.csv);
+        if (fresh)
+            csv << "case,dimension,dp,fluid,total,precision,backend,threads,steps,wall_s,ms_per_step,particle_steps_per_s,"
+                   "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
+    }
+    const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
+    for (double dp : spacings) {
+        MadeCase made = makeCase(caseDir, dp);
+        PhysicsParameters p = made.parameters;
+        readSchemes(caseDir, p);
+        const std::size_t interactions = countInteractions(made.state, p);
+        for (const std::string& backendName : backends)
+            for (const std::string& precision : o.precisions)
+                for (int t : backendName == "cpu" ? threads : std::vector<int>{0}) {
+                    if (t > 0) omp_set_num_threads(t);
+                    const Backend backend = backendName == "cuda" ? Backend::cuda : Backend::cpu;
+                    auto engine = makeEngine(backend, precision == "float" ? 4 : 8, p);
+                    CaseState state = made.state;
+                    engine->upload(state);
+                    TimeStepControl control;
+                    for (int k = 0; k < 5; ++k) engine->step(control, 1e30);  // warm-up (first launches, caches)
+                    const auto start = std::chrono::steady_clock::now();
+                    for (int k = 0; k < o.steps; ++k) engine->step(control, 1e30);
+                    engine->download(state);  // also waits for the device
+                    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                    const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
+                    const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
+                    const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step
+                    const double bytes = double(engine->deviceBytes()) / total;
+                    std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+                                p.dimension, nf, total, precision.c_str(), backendName.c_str(), t, wall, msStep, pps,
+                                msStep / (total / 1e6), pairsPerSecond, bytes);
+                    std::fflush(stdout);
+                    if (csv)
+                        csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << precision
+                            << "," << backendName << "," << t << "," << o.steps << "," << wall << "," << msStep << ","
+                            << pps << "," << msStep / (total / 1e6) << "," << interactions << "," << pairsPerSecond
+                            << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
+                }
+    }
+    std::cout << "\nEnd\n";
+    return 0;
+}
+
+} // namespace sph

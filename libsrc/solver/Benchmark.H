@@ -1,0 +1,29 @@
+// sphBenchmark's work (see applications/utilities/sphBenchmark).
+#pragma once
+#include <string>
+#include <vector>
+#include "caseio/CaseState.H"
+#include "solver/Parameters.H"
+
+namespace sph {
+
+struct BenchmarkOptions {
+    std::string caseDir = ".";
+    std::vector<double> dp;                 // empty: the dictionary's
+    std::vector<std::string> precisions = {"float", "double"};
+    std::vector<std::string> backends;      // empty: cpu, plus cuda when present
+    std::vector<int> threads;               // empty: all cores
+    int steps = 200;
+    std::string csv;
+};
+
+int runBenchmark(const BenchmarkOptions& options);
+
+// Pairs within the kernel support seen by the fluid particles in one force evaluation: fluid-fluid
+// (each ordered pair, as the gather loop evaluates them) and fluid-boundary.
+std::size_t countInteractions(const CaseState& state, const PhysicsParameters& p);
+
+std::vector<double> parseList(const std::string& text);
+std::vector<std::string> parseWords(const std::string& text);
+
+} // namespace sph

@@ -1,0 +1,67 @@
+#!/bin/bash
+# tests/gpu/run.sh [quick|full] — everything that needs the GPU, for one call of the device tool:
+#   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
+#   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
+#   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
+# Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried.
+set -u -o pipefail
+cd "$(dirname "$0")/../.." || exit 1
+mode=${1:-quick}
+OUT=${OUT:-/tmp/sph-gpu-out}
+mkdir -p "$OUT"
+export LD_LIBRARY_PATH=$PWD/build-gpu/lib:$PWD/.gpu-libs:${LD_LIBRARY_PATH:-}
+bin=$PWD/build-gpu/bin
+log=$OUT/gpu.log
+say() { echo "== $*" | tee -a "$log"; }
+
+say "device"
+nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv 2>&1 | tee -a "$log"
+nproc | sed 's/^/cpu cores: /' | tee -a "$log"
+
+say "GPU tests"
+"$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position" 
+
+say "application and bad-input tests on the cuda backend"
+SPH_TEST_BACKEND=cuda "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+
+bench() { "$bin/sphBenchmark" "$@" -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
+sr=tutorials/scottRussellWave2D
+db=tutorials/damBreak3D
+# -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
+srDp=0.0233,0.0158,0.0117,0.0062
+if [ "$mode" = quick ]; then
+  say "benchmark (quick)"
+  bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
+  bench -case $db -dp 0.0134,0.00423 -backend cuda -steps 200
+  exit 0
+fi
+
+say "benchmark: GPU, 1000 steps"
+bench -case $sr -dp $srDp -backend cuda -steps 1000
+bench -case $db -dp 0.0134,0.00669,0.00423,0.00266 -backend cuda -steps 1000
+say "benchmark: CPU on this machine, 1 core and all cores"
+bench -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 200
+bench -case $db -dp 0.0134 -backend cpu -threads 1,$(nproc) -steps 100
+
+say "full runs on the GPU"
+for precision in float double; do
+  for c in scottRussellWave2D:0.0062 damBreak3D:0.0134; do
+    name=${c%%:*}; dp=${c##*:}
+    run=/tmp/full_${name}_$precision
+    rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
+    sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
+    "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
+    start=$(date +%s.%N)
+    "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+    end=$(date +%s.%N)
+    echo "full run $name $precision dp=$dp rc=$rc wall=$(echo "$end - $start" | bc) s  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+    grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
+  done
+done
+for name in scottRussellWave2D damBreak3D; do
+  last=$(ls -d /tmp/full_${name}_double/[0-9]* | sort -g | tail -1 | xargs basename)
+  say "float against double, $name at $last"
+  python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
+done
+cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
+tar czf "$OUT/fullRuns.tgz" -C /tmp full_scottRussellWave2D_float/2.15 full_damBreak3D_float/5 2>/dev/null

@@ -1,0 +1,152 @@
+// CPU against GPU on the same input, per field, after N steps (HOOMD-style _compare tests). Skipped
+// (GTEST_SKIP) where no CUDA device is present; CI compiles them.
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <filesystem>
+#include <map>
+#include "../unit/TestSupport.H"
+#include "DeviceMemory.H"
+#include "caseio/CaseSettings.H"
+#include "core/FatalError.H"
+#include "setup/MakeCase.H"
+#include "solver/Engine.H"
+
+using namespace sph;
+
+namespace {
+
+struct FieldError {
+    double position = 0, velocity = 0, density = 0;
+};
+
+// Largest difference per field, relative to the field's largest magnitude (positions: to the domain size).
+FieldError compare(const CaseState& a, const CaseState& b, const PhysicsParameters& p) {
+    std::map<int, std::size_t> where;
+    for (std::size_t i = 0; i < b.fluidCount(); ++i) where[b.fluidId[i]] = i;
+    FieldError e;
+    double vmax = 1e-30, rmax = 1e-30, size = 0;
+    for (int d = 0; d < p.dimension; ++d) size = std::max(size, p.domainMax[d] - p.domainMin[d]);
+    for (std::size_t i = 0; i < a.fluidCount(); ++i) {
+        const std::size_t j = where.at(a.fluidId[i]);
+        for (int d = 0; d < p.dimension; ++d) {
+            e.position = std::max(e.position, std::abs(a.position[d][i] - b.position[d][j]) / size);
+            e.velocity = std::max(e.velocity, std::abs(a.velocity[d][i] - b.velocity[d][j]));
+            vmax = std::max(vmax, std::abs(a.velocity[d][i]));
+        }
+        e.density = std::max(e.density, std::abs(a.density[i] - b.density[j]));
+        rmax = std::max(rmax, std::abs(a.density[i]));
+    }
+    e.velocity /= vmax;
+    e.density /= rmax;
+    return e;
+}
+
+FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBytes, int steps) {
+    sphtest::TempDir dir("gpu_" + tutorial);
+    sphtest::copyTutorial(tutorial, dir.path, 1, 1);
+    MadeCase made = makeCase(dir.path, dp);
+    readSchemes(dir.path, made.parameters);
+    CaseState cpu = made.state, gpu = made.state;
+    TimeStepControl control;
+    control.maxDeltaT = 2e-5;  // the same dt on both sides (below the CFL limit), so trajectories compare
+    for (auto [backend, state] : {std::pair{Backend::cpu, &cpu}, std::pair{Backend::cuda, &gpu}}) {
+        auto engine = makeEngine(backend, precisionBytes, made.parameters);
+        engine->upload(*state);
+        for (int n = 0; n < steps; ++n) engine->step(control, 1e30);
+        engine->download(*state);
+    }
+    EXPECT_EQ(cpu.time, gpu.time);
+    EXPECT_EQ(cpu.bodyHeight, gpu.bodyHeight);
+    return compare(cpu, gpu, made.parameters);
+}
+
+#define REQUIRE_GPU() \
+    if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device"
+
+} // namespace
+
+TEST(GpuCompare, ScottRussellDouble) {
+    REQUIRE_GPU();
+    const FieldError e = cpuAgainstGpu("scottRussellWave2D", 0.01, 8, 200);
+    EXPECT_LT(e.position, 1e-10);
+    EXPECT_LT(e.velocity, 1e-10);
+    EXPECT_LT(e.density, 1e-10);
+    std::printf("scottRussell double, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+}
+
+TEST(GpuCompare, DamBreakDouble) {
+    REQUIRE_GPU();
+    const FieldError e = cpuAgainstGpu("damBreak3D", 0.03, 8, 200);
+    EXPECT_LT(e.position, 1e-10);
+    EXPECT_LT(e.velocity, 1e-10);
+    EXPECT_LT(e.density, 1e-10);
+    std::printf("damBreak double, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+}
+
+// Float: the two backends round differently (fused multiply-adds on the device), and the differences
+// grow with the steps; bounded here at 200 steps by 1e-5 of the domain in position, 1e-2 of the
+// largest speed in velocity and 1e-5 in density.
+TEST(GpuCompare, ScottRussellFloat) {
+    REQUIRE_GPU();
+    const FieldError e = cpuAgainstGpu("scottRussellWave2D", 0.01, 4, 200);
+    EXPECT_LT(e.position, 1e-5);
+    EXPECT_LT(e.velocity, 1e-2);
+    EXPECT_LT(e.density, 1e-5);
+    std::printf("scottRussell float, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+}
+
+TEST(GpuCompare, DamBreakFloat) {
+    REQUIRE_GPU();
+    const FieldError e = cpuAgainstGpu("damBreak3D", 0.03, 4, 200);
+    EXPECT_LT(e.position, 1e-5);
+    EXPECT_LT(e.velocity, 1e-2);
+    EXPECT_LT(e.density, 1e-5);
+    std::printf("damBreak float, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+}
+
+TEST(GpuEngine, RestartIsBitForBitOnTheDevice) {
+    REQUIRE_GPU();
+    sphtest::TempDir dir("gpu_restart");
+    sphtest::copyTutorial("scottRussellWave2D", dir.path, 1, 1);
+    MadeCase made = makeCase(dir.path, 0.02);
+    readSchemes(dir.path, made.parameters);
+    TimeStepControl control;
+    CaseState straight = made.state, restarted = made.state;
+    auto a = makeEngine(Backend::cuda, 4, made.parameters);
+    a->upload(straight);
+    for (int n = 0; n < 100; ++n) a->step(control, 1e30);
+    a->download(straight);
+    auto b = makeEngine(Backend::cuda, 4, made.parameters);
+    b->upload(restarted);
+    for (int n = 0; n < 50; ++n) b->step(control, 1e30);
+    b->download(restarted);
+    b = makeEngine(Backend::cuda, 4, made.parameters);
+    b->upload(restarted);
+    for (int n = 0; n < 50; ++n) b->step(control, 1e30);
+    b->download(restarted);
+    EXPECT_EQ(straight.position[0], restarted.position[0]);
+    EXPECT_EQ(straight.velocity[1], restarted.velocity[1]);
+    EXPECT_EQ(straight.density, restarted.density);
+}
+
+TEST(GpuEngine, OutOfMemoryIsAClearError) {
+    REQUIRE_GPU();
+    sphtest::TempDir dir("gpu_oom");
+    sphtest::copyTutorial("damBreak3D", dir.path, 1, 1);
+    MadeCase made = makeCase(dir.path, 0.01);  // about 75 000 fluid particles: several MiB on the device
+    readSchemes(dir.path, made.parameters);
+    std::vector<void*> hog = sphtest::hogDeviceMemory(std::size_t(2) << 20);
+    std::string message;
+    try {
+        auto engine = makeEngine(Backend::cuda, 8, made.parameters);
+        engine->upload(made.state);
+    } catch (const FatalError& e) {
+        message = e.what();
+    }
+    sphtest::releaseDeviceMemory(hog);
+    EXPECT_NE(message.find("out of device memory"), std::string::npos) << message;
+    EXPECT_NE(message.find(std::to_string(made.state.fluidCount()) + " fluid"), std::string::npos) << message;
+    EXPECT_NE(message.find("bytes of cuda memory needed"), std::string::npos) << message;
+}
