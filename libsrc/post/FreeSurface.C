@@ -20,7 +20,7 @@ FreeSurfaceSettings readFreeSurfaceSettings(const std::string& caseDir) {
     if (s.lambdaSurface < 0) dict.fail("lambdaSurface", "must not be negative");
     s.lambdaInterior = dict.scalar("lambdaInterior");
     if (!(s.lambdaInterior > s.lambdaSurface))
-        dict.fail("lambdaInterior", "must be larger than lambdaSurface (" + std::to_string(s.lambdaSurface) + ")");
+        dict.fail("lambdaInterior", "must be larger than lambdaSurface (" + dict.tokens("lambdaSurface")[0].text + ")");
     if (!dict.found("scanRegion")) dict.fail("scanRegion", "is missing (on or off)");
     s.scanRegion = dict.boolean("scanRegion", true);
     s.elevationBinWidth = dict.positiveScalar("elevationBinWidth");

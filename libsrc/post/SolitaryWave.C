@@ -77,7 +77,10 @@ SolitaryWave fitSolitaryWave(const SolitaryWaveModel& m, double t, const std::ve
         for (const ElevationSample& s : samples) {
             q[nFree - 1] = s.x;
             const double cost = residuals(waveFor(m, t, q), samples).squaredNorm();
-            if (cost < best) best = cost, bestX = s.x;
+            if (cost < best) {
+                best = cost;
+                bestX = s.x;
+            }
         }
         q[nFree - 1] = bestX;
     }

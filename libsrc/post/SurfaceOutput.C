@@ -124,7 +124,7 @@ SurfaceTimeSummary writeSurfaceTime(const std::string& caseDir, const TimeDirect
         csv << number(q.lambda) << "\n";
     }
     std::vector<ElevationPoint> profile;
-    if (dim == 2) profile = elevationProfile(points, p.domainMin[0], settings.elevationBinWidth * p.dp);
+    if (dim == 2) profile = elevationProfile(points, 0.0, settings.elevationBinWidth * p.dp);
     std::ostringstream elevation;
     elevation << "x,height\n";
     for (const ElevationPoint& e : profile) elevation << number(e.x) << "," << number(e.height) << "\n";

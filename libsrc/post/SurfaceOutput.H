@@ -3,9 +3,11 @@
 //                  particle, sorted by x (then y, z) so the profile reads in order
 //   surface.vtp    every particle of the time (fluid, walls, bodies) with the extra point scalars
 //                  freeSurface (1/0) and lambda (-1 for boundary particles, which are not classified)
-//   elevation.csv  2D only, header "x,height": per bin of elevationBinWidth dp along x (bins from the
-//                  domain's xMin), the bin centre and the height y of the highest free-surface particle
-//                  in it (empty bins are left out); y is taken as vertical, as in every 2D case
+//   elevation.csv  2D only, header "x,height": per bin [k w, (k+1) w) along x, w = elevationBinWidth dp,
+//                  the bin centre and the height y of the highest free-surface particle in it (empty
+//                  bins are left out); y is vertical, as in every 2D case. Bins start at x = 0, so a
+//                  lattice made from x = 0 (particles at (i + 1/2) dp) has one column in the middle of
+//                  each bin, never on an edge
 // and <case>/postProcessing/sphSurface/sphSurface.pvd over the times that have a surface.vtp.
 // Heights are those of the particle centres: no offset is applied here.
 #pragma once

@@ -51,10 +51,10 @@ for precision in float double; do
     rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
     sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
     "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
-    start=$(date +%s.%N)
+    start=$(date +%s%N)
     "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
-    end=$(date +%s.%N)
-    echo "full run $name $precision dp=$dp rc=$rc wall=$(echo "$end - $start" | bc) s  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+    end=$(date +%s%N)
+    echo "full run $name $precision dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
     grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
   done
 done

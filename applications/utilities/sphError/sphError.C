@@ -1,0 +1,42 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphError
+
+Description
+    Compares the free surface detected by sphSurface with the analytic solution named in
+    system/sphErrorDict (solitaryWave: seed Eq. 13, amplitude and crest given or fitted at each time)
+    by the relative error of seed Eq. 15 on elevations above still water. Writes
+    postProcessing/sphError/error.csv, the profiles at plotTimes and PNG plots (gnuplot), and prints the
+    mean relative error over the compared times.
+
+Usage
+    sphError [-case dir] [-time t[,t2...] | -latestTime]
+\*---------------------------------------------------------------------------*/
+#include <chrono>
+#include <iostream>
+#include "caseio/ArgList.H"
+#include "caseio/TimeDirectories.H"
+#include "core/FatalError.H"
+#include "post/SurfaceError.H"
+
+static int sphError(int argc, char** argv) {
+    const sph::ArgList args(argc, argv, "Relative error (seed Eq. 15) of the detected free surface against an analytic solution.",
+                            sph::ArgList::timeOptions());
+    const auto start = std::chrono::steady_clock::now();
+    const std::string caseDir = sph::checkCaseDir(args.caseDir());
+    const sph::SurfaceErrorSettings settings = sph::readSurfaceErrorSettings(caseDir);
+    const auto times = sph::selectTimes(caseDir, args.found("time") ? args.value("time") : "", args.found("latestTime"));
+    std::cout << "sphError: " << caseDir << "\n  solution " << settings.solution << ", amplitude "
+              << (settings.wave.fitAmplitude ? "fitted" : "given") << ", crest "
+              << (settings.wave.crest == sph::SolitaryWaveModel::Crest::fit ? "fitted" : "given") << ", samples: "
+              << settings.surface << " in x = [" << settings.window[0] << ", " << settings.window[1] << "]\n\n";
+    const sph::SurfaceErrorSummary s = sph::compareSurface(caseDir, times, settings, std::cout);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "\nMean relative error = " << s.meanError << " % over " << s.rows.size() << " times in ["
+              << sph::timeName(s.rows.front().time) << ", " << sph::timeName(s.rows.back().time) << "]\n"
+              << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "")
+              << "\nExecutionTime = " << seconds << " s\n\nEnd\n";
+    return 0;
+}
+
+int main(int argc, char** argv) { return sph::runGuarded(sphError, argc, argv); }

@@ -1,0 +1,237 @@
+#include "post/SurfaceError.H"
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include "caseio/CaseSettings.H"
+#include "core/FatalError.H"
+#include "dictionary/Dictionary.H"
+#include "post/Plot.H"
+#include "post/SurfaceOutput.H"
+
+namespace fs = std::filesystem;
+
+namespace sph {
+
+double relativeError(const std::vector<double>& analytic, const std::vector<double>& detected) {
+    if (analytic.size() != detected.size())
+        throw FatalError("relative error: " + std::to_string(analytic.size()) + " analytic against " +
+                         std::to_string(detected.size()) + " detected heights");
+    double difference = 0, reference = 0;
+    for (std::size_t i = 0; i < analytic.size(); ++i) {
+        difference += std::abs(analytic[i] - detected[i]);
+        reference += std::abs(analytic[i]);
+    }
+    if (!(reference > 0)) throw FatalError("relative error: the analytic heights are all zero");
+    return 100 * difference / reference;
+}
+
+namespace {
+
+double tokenNumber(const Token& t) { return std::strtod(t.text.c_str(), nullptr); }
+
+bool sameTime(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
+
+// amplitude fit | a
+void readAmplitude(const Dictionary& d, SolitaryWaveModel& m) {
+    const std::vector<Token>& v = d.tokens("amplitude");
+    if (v.size() == 1 && v[0].kind == Token::Word && v[0].text == "fit") return;
+    m.fitAmplitude = false;
+    m.amplitude = d.positiveScalar("amplitude");  // a clear message for anything but a positive number
+}
+
+// crest fit | x0 | ((t x_c) ...)
+void readCrest(const Dictionary& d, SolitaryWaveModel& m) {
+    const std::vector<Token>& v = d.tokens("crest");
+    const std::string expected = "expected fit, a number x0 (crest at x0 + c t) or a table ((t x_c) ...)";
+    if (v.size() != 1) d.fail("crest", expected);
+    if (v[0].kind == Token::Word && v[0].text == "fit") return;
+    if (v[0].kind == Token::Number) {
+        m.crest = SolitaryWaveModel::Crest::moving;
+        m.crestOrigin = tokenNumber(v[0]);
+        return;
+    }
+    if (v[0].kind != Token::List || v[0].items.empty()) d.fail("crest", expected);
+    m.crest = SolitaryWaveModel::Crest::table;
+    for (const Token& row : v[0].items) {
+        if (row.kind != Token::List || row.items.size() != 2 || row.items[0].kind != Token::Number ||
+            row.items[1].kind != Token::Number)
+            d.fail("crest", expected + "; each table entry is (time crest)");
+        const double t = tokenNumber(row.items[0]);
+        if (!m.crestTable.empty() && !(t > m.crestTable.back().first))
+            d.fail("crest", "the table's times must increase");
+        m.crestTable.push_back({t, tokenNumber(row.items[1])});
+    }
+}
+
+std::string number(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.8g", v);
+    return buffer;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    {
+        std::ofstream out(path + ".tmp");
+        out << text;
+        out.close();
+        if (!out) throw FatalError(where(path, 0) + "cannot write");
+    }
+    fs::rename(path + ".tmp", path);
+}
+
+const char* source(bool fitted) { return fitted ? "fitted" : "given"; }
+
+} // namespace
+
+SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
+    SurfaceErrorSettings s;
+    s.dictPath = caseDir + "/system/sphErrorDict";
+    const Dictionary dict = Dictionary::readFile(s.dictPath);
+    dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs"});
+    s.solution = dict.word("solution", {"solitaryWave"});
+    const PhysicsParameters p = readPhysics(caseDir);
+    if (p.dimension != 2)
+        dict.fail("solution", "solitaryWave is a 2D solution (seed Eq. 13), but this case is " +
+                                  std::to_string(p.dimension) + "D (constant/particleProperties)");
+    s.writePlots = dict.boolean("writePlots", true);
+    s.plotTimes = dict.scalarList("plotTimes");
+    s.plotTimesLine = dict.lineOf("plotTimes");
+
+    const Dictionary& c = dict.subDict("solitaryWaveCoeffs");
+    c.checkKeys({"depth", "amplitude", "crest", "window", "startTime", "surface", "heightOffset"});
+    s.wave.depth = c.positiveScalar("depth");
+    s.wave.gravity = p.gravityMagnitude();
+    if (!(s.wave.gravity > 0)) dict.fail("solution", "a solitary wave needs gravity (constant/fluidProperties)");
+    readAmplitude(c, s.wave);
+    readCrest(c, s.wave);
+    s.crestLine = c.lineOf("crest");
+    const std::vector<double> window = c.vector("window", 2);
+    if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
+    s.window[0] = window[0];
+    s.window[1] = window[1];
+    s.startTime = c.scalar("startTime");
+    s.surface = c.word("surface", {"particles", "elevation"});
+    s.heightOffset = c.scalar("heightOffset");
+    return s;
+}
+
+std::vector<ElevationSample> surfaceSamples(const std::string& caseDir, const TimeDirectory& time,
+                                            const SurfaceErrorSettings& s) {
+    const std::string dir = surfaceOutputDir(caseDir) + "/" + time.name + "/";
+    std::vector<ElevationSample> samples;
+    auto add = [&](double x, double y) {
+        if (x >= s.window[0] && x <= s.window[1]) samples.push_back({x, y + s.heightOffset - s.wave.depth});
+    };
+    if (s.surface == "particles") {
+        for (const SurfacePoint& q : readSurfaceCsv(dir + "surface.csv", 2))
+            if (q.normal[1] > 0) add(q.x[0], q.x[1]);
+    } else {
+        for (const ElevationPoint& e : readElevationCsv(dir + "elevation.csv")) add(e.x, e.height);
+    }
+    return samples;
+}
+
+SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector<TimeDirectory>& selected,
+                                   const SurfaceErrorSettings& s, std::ostream& log) {
+    std::vector<TimeDirectory> times;
+    for (const TimeDirectory& t : selected)
+        if (t.value >= s.startTime || sameTime(t.value, s.startTime)) times.push_back(t);
+    if (times.empty())
+        throw FatalError(where(s.dictPath, 0) + "no selected time is at or after solitaryWaveCoeffs.startTime " +
+                         number(s.startTime) + " (selected: " + selected.front().name + " .. " +
+                         selected.back().name + ")");
+    if (s.wave.crest == SolitaryWaveModel::Crest::table)
+        for (const TimeDirectory& t : times) {
+            const double first = s.wave.crestTable.front().first, last = s.wave.crestTable.back().first;
+            if ((t.value < first && !sameTime(t.value, first)) || (t.value > last && !sameTime(t.value, last)))
+                throw FatalError(where(s.dictPath, s.crestLine) + "keyword 'crest': the table covers times " +
+                                 number(first) + " .. " + number(last) + ", not the compared time " + t.name);
+        }
+    // plotTimes must be times the comparison can reach; those outside a -time selection are not plotted.
+    auto at = [](const std::vector<TimeDirectory>& list, double value) {
+        return std::find_if(list.begin(), list.end(), [&](const TimeDirectory& t) { return sameTime(t.value, value); });
+    };
+    std::vector<TimeDirectory> comparable;
+    for (const TimeDirectory& t : listTimes(caseDir))
+        if (t.value >= s.startTime || sameTime(t.value, s.startTime)) comparable.push_back(t);
+    std::vector<TimeDirectory> plotted;
+    for (double pt : s.plotTimes) {
+        if (at(times, pt) != times.end()) {
+            plotted.push_back(*at(times, pt));
+        } else if (at(comparable, pt) == comparable.end()) {
+            std::string names;
+            for (const TimeDirectory& t : comparable) names += (names.empty() ? "" : " ") + t.name;
+            throw FatalError(where(s.dictPath, s.plotTimesLine) + "keyword 'plotTimes': " + number(pt) +
+                             " is not a time directory at or after startTime; those are: " + names);
+        }
+    }
+
+    SurfaceErrorSummary summary;
+    summary.outputDir = caseDir + "/postProcessing/sphError";
+    fs::create_directories(summary.outputDir);
+    const bool fitCrest = s.wave.crest == SolitaryWaveModel::Crest::fit;
+    std::ostringstream csv;
+    csv << "time,error_percent,samples,amplitude,crest,amplitude_source,crest_source\n";
+    std::vector<PlotFigure> figures;
+    for (const TimeDirectory& t : times) {
+        const std::vector<ElevationSample> samples = surfaceSamples(caseDir, t, s);
+        if (samples.empty())
+            throw FatalError("time " + t.name + ": no surface samples in the window (" + number(s.window[0]) + " " +
+                             number(s.window[1]) + ") of " + s.dictPath);
+        SurfaceErrorRow row;
+        row.time = t.value;
+        row.samples = samples.size();
+        row.wave = fitSolitaryWave(s.wave, t.value, samples);
+        std::vector<double> analytic, detected;
+        for (const ElevationSample& e : samples) {
+            analytic.push_back(row.wave.elevation(e.x));
+            detected.push_back(e.eta);
+        }
+        row.error = relativeError(analytic, detected);
+        summary.rows.push_back(row);
+        csv << t.name << "," << number(row.error) << "," << row.samples << "," << number(row.wave.amplitude) << ","
+            << number(row.wave.crest) << "," << source(s.wave.fitAmplitude) << "," << source(fitCrest) << "\n";
+        log << "Time = " << t.name << "  error " << number(row.error) << " %  (" << row.samples << " samples, a = "
+            << number(row.wave.amplitude) << " " << source(s.wave.fitAmplitude) << ", x_c = " << number(row.wave.crest)
+            << " " << source(fitCrest) << ")\n";
+
+        if (std::none_of(plotted.begin(), plotted.end(), [&](const TimeDirectory& p) { return p.name == t.name; }))
+            continue;
+        std::ostringstream profile;
+        profile << "x,detected_elevation,analytic_elevation\n";
+        for (std::size_t i = 0; i < samples.size(); ++i)
+            profile << number(samples[i].x) << "," << number(detected[i]) << "," << number(analytic[i]) << "\n";
+        const std::string base = summary.outputDir + "/profile_" + t.name;
+        writeText(base + ".csv", profile.str());
+        figures.push_back({base + ".png",
+                           "t = " + t.name + " s: error " + number(std::round(row.error * 100) / 100) + " %, a = " +
+                               number(row.wave.amplitude) + " m, x_c = " + number(row.wave.crest) + " m",
+                           "x [m]",
+                           "elevation above still water [m]",
+                           {{base + ".csv", 1, 3, "analytic (seed Eq. 13)", "lines lw 2 lc rgb 'black'"},
+                            {base + ".csv", 1, 2, "detected free surface", "points pt 7 ps 0.5 lc rgb 'blue'"}}});
+    }
+    double sum = 0;
+    for (const SurfaceErrorRow& r : summary.rows) sum += r.error;
+    summary.meanError = sum / summary.rows.size();
+    const std::string errorCsv = summary.outputDir + "/error.csv";
+    writeText(errorCsv, csv.str());
+    if (s.writePlots) {
+        figures.insert(figures.begin(),
+                       {summary.outputDir + "/error.png",
+                        "Relative error of the free surface (seed Eq. 15), mean " +
+                            number(std::round(summary.meanError * 100) / 100) + " %",
+                        "t [s]",
+                        "relative error [%]",
+                        {{errorCsv, 1, 2, "relative error", "linespoints pt 7 lc rgb 'red'"}}});
+        plotWithGnuplot(summary.outputDir + "/plots.gp", figures);
+    }
+    return summary;
+}
+
+} // namespace sph

@@ -1,0 +1,225 @@
+// The solitary wave of seed Eq. 13, its fit to noisy samples, the relative error of seed Eq. 15, and
+// sphError end to end on a synthetic detected surface, with every bad input rejected clearly.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <sstream>
+#include "TestSupport.H"
+#include "core/FatalError.H"
+#include "post/SolitaryWave.H"
+#include "post/SurfaceError.H"
+
+namespace fs = std::filesystem;
+using namespace sphtest;
+
+namespace {
+
+sph::SolitaryWave wave(double a, double xc, double d = 0.21) {
+    sph::SolitaryWave w;
+    w.depth = d;
+    w.amplitude = a;
+    w.crest = xc;
+    w.gravity = 9.81;
+    return w;
+}
+
+// Samples of w every dx over [x0, x1] with Gaussian noise of `noise` m (fixed seed).
+std::vector<sph::ElevationSample> sample(const sph::SolitaryWave& w, double x0, double x1, double dx, double noise) {
+    std::mt19937 rng(42);
+    std::normal_distribution<double> gauss(0, noise);
+    std::vector<sph::ElevationSample> s;
+    for (double x = x0; x <= x1; x += dx) s.push_back({x, w.elevation(x) + (noise > 0 ? gauss(rng) : 0)});
+    return s;
+}
+
+sph::SolitaryWaveModel model(double d = 0.21) {
+    sph::SolitaryWaveModel m;
+    m.depth = d;
+    m.gravity = 9.81;
+    return m;
+}
+
+} // namespace
+
+TEST(SolitaryWave, ProfileAndSpeedAreSeedEq13) {
+    const sph::SolitaryWave w = wave(0.07, 1.5);
+    EXPECT_DOUBLE_EQ(w.elevation(1.5), 0.07);
+    EXPECT_NEAR(w.elevation(1.2), w.elevation(1.8), 1e-15);
+    const double k = std::sqrt(3 * 0.07 / (4 * 0.21 * 0.21 * 0.21));
+    EXPECT_NEAR(w.elevation(1.5 + 1 / k), 0.07 / std::pow(std::cosh(1.0), 2), 1e-15);
+    EXPECT_DOUBLE_EQ(w.speed(), std::sqrt(9.81 * 0.28));
+}
+
+TEST(SolitaryWave, FitRecoversAmplitudeAndCrestFromNoisySamples) {
+    const sph::SolitaryWave truth = wave(0.075, 1.63);
+    const auto samples = sample(truth, 0.5, 3.9, 0.01, 0.002);
+    const sph::SolitaryWave fit = sph::fitSolitaryWave(model(), 1.0, samples);
+    EXPECT_NEAR(fit.amplitude, 0.075, 1e-3);
+    EXPECT_NEAR(fit.crest, 1.63, 5e-3);
+    // With a spike far from the wave (a splash) the crest scan still starts at the wave.
+    auto splashed = sample(truth, 0.5, 3.9, 0.01, 0);
+    splashed.push_back({3.5, 0.09});
+    EXPECT_NEAR(sph::fitSolitaryWave(model(), 1.0, splashed).crest, 1.63, 5e-3);
+}
+
+TEST(SolitaryWave, GivenParametersAreKeptOrMoveAtTheWaveSpeed) {
+    const sph::SolitaryWave truth = wave(0.06, 2.0);
+    const auto samples = sample(truth, 0.5, 3.9, 0.01, 0.001);
+    sph::SolitaryWaveModel m = model();
+    m.fitAmplitude = false;
+    m.amplitude = 0.05;
+    sph::SolitaryWave fit = sph::fitSolitaryWave(m, 1.0, samples);
+    EXPECT_EQ(fit.amplitude, 0.05);
+    EXPECT_NEAR(fit.crest, 2.0, 5e-3);
+
+    // Crest given as x0 + c t with c = sqrt(g (d + a)) of the fitted amplitude.
+    m = model();
+    m.crest = sph::SolitaryWaveModel::Crest::moving;
+    m.crestOrigin = 2.0 - truth.speed() * 0.8;
+    fit = sph::fitSolitaryWave(m, 0.8, samples);
+    EXPECT_NEAR(fit.amplitude, 0.06, 1e-3);
+    EXPECT_NEAR(fit.crest, 2.0, 2e-3);
+
+    // Crest from a table, linear between entries; outside it is an error.
+    m.crest = sph::SolitaryWaveModel::Crest::table;
+    m.crestTable = {{0.5, 1.0}, {1.5, 3.0}};
+    EXPECT_DOUBLE_EQ(m.crestAt(1.0, 0.06), 2.0);
+    EXPECT_THROW(m.crestAt(1.6, 0.06), sph::FatalError);
+}
+
+TEST(SolitaryWave, FitRejectsDataWithoutAWave) {
+    std::vector<sph::ElevationSample> flat = {{0.1, -0.001}, {0.2, -0.002}};
+    EXPECT_THROW(sph::fitSolitaryWave(model(), 1.0, flat), sph::FatalError);
+    EXPECT_THROW(sph::fitSolitaryWave(model(), 1.0, {}), sph::FatalError);
+}
+
+TEST(SolitaryWave, RelativeErrorIsSeedEq15) {
+    EXPECT_EQ(sph::relativeError({0.01, 0.05, 0.02}, {0.01, 0.05, 0.02}), 0.0);
+    // A known offset: sum |0.004| / sum |y| = 0.012 / 0.08.
+    EXPECT_NEAR(sph::relativeError({0.01, 0.05, 0.02}, {0.014, 0.054, 0.016}), 100 * 0.012 / 0.08, 1e-12);
+    EXPECT_THROW(sph::relativeError({0, 0}, {0.1, 0.1}), sph::FatalError);
+    EXPECT_THROW(sph::relativeError({0.1}, {0.1, 0.1}), sph::FatalError);
+}
+
+namespace {
+
+std::string errorDict(const std::string& amplitude = "fit", const std::string& crest = "fit",
+                      const std::string& extra = "", const std::string& solution = "solitaryWave",
+                      const std::string& plotTimes = "(0)", const std::string& heightOffset = "0") {
+    return "FoamFile { format ascii; class dictionary; location \"system\"; object sphErrorDict; }\n"
+           "solution " + solution + ";\nplotTimes " + plotTimes + ";\n"
+           "solitaryWaveCoeffs\n{\n    depth 0.2;\n    amplitude " + amplitude + ";\n    crest " + crest +
+           ";\n    window (0 0.4);\n    startTime 0;\n    surface particles;\n    heightOffset " + heightOffset +
+           ";\n" + extra + "}\n";
+}
+
+// The 2D tank case of TestSupport (made, time 0) with a synthetic sphSurface result at time 0: the
+// wave a = 0.03, x_c = 0.2 in still water 0.2 deep sampled every 0.01 m with upward normals, plus
+// particles facing down (the underside of the fluid), which sphError must ignore.
+struct SyntheticSurface {
+    TempDir dir{"error"};
+    std::string c = dir.path;
+    sph::SolitaryWave truth = wave(0.03, 0.2, 0.2);
+    std::vector<double> heights;
+    SyntheticSurface() {
+        writeTankCase(c);
+        EXPECT_EQ(runApp("sphMakeCase", "-case " + c).exitCode, 0);
+        std::ostringstream csv;
+        csv.precision(17);
+        csv << "x,y,nx,ny,lambda\n";
+        for (int i = 0; i <= 40; ++i) {
+            const double x = 0.01 * i;
+            heights.push_back(truth.elevation(x));
+            csv << x << "," << 0.2 + heights.back() << ",0,1,0.5\n" << x << ",0.01,0,-1,0.5\n";
+        }
+        writeFile(c + "/postProcessing/sphSurface/0/surface.csv", csv.str());
+        writeFile(c + "/system/sphErrorDict", errorDict());
+    }
+};
+
+void expectRejected(const RunResult& r, const std::vector<std::string>& mentions) {
+    EXPECT_NE(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("--> SPH FATAL ERROR"), std::string::npos) << r.output;
+    for (const std::string& m : mentions) EXPECT_NE(r.output.find(m), std::string::npos) << "missing '" << m << "' in\n" << r.output;
+}
+
+} // namespace
+
+TEST(SolitaryWave, SphErrorOnExactSurfaceIsZeroAndPlots) {
+    SyntheticSurface s;
+    const RunResult r = runApp("sphError", "-case " + s.c);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Mean relative error = "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("over 1 times in [0, 0]"), std::string::npos) << r.output;
+    const std::string out = s.c + "/postProcessing/sphError/";
+    const std::string csv = readFile(out + "error.csv");
+    EXPECT_EQ(csv.rfind("time,error_percent,samples,amplitude,crest,amplitude_source,crest_source\n", 0), 0u) << csv;
+    EXPECT_NE(csv.find(",41,"), std::string::npos) << csv;  // the 41 upward-facing samples only
+    EXPECT_NE(csv.find("fitted,fitted"), std::string::npos) << csv;
+    std::istringstream rows(csv);
+    std::string header, row;
+    std::getline(rows, header);
+    std::getline(rows, row);
+    EXPECT_LT(std::atof(row.substr(row.find(',') + 1).c_str()), 1e-4) << row;
+    for (const char* png : {"error.png", "profile_0.png"}) EXPECT_GT(fs::file_size(out + png), 1000u) << png;
+    EXPECT_TRUE(fs::exists(out + "profile_0.csv"));
+}
+
+TEST(SolitaryWave, SphErrorWithGivenWaveAndOffsetMatchesEq15) {
+    SyntheticSurface s;
+    // Given a and x_c (x0 + c t at t = 0), detected heights raised by 1 mm: eps = 41 mm / sum H.
+    writeFile(s.c + "/system/sphErrorDict", errorDict("0.03", "0.2", "", "solitaryWave", "()", "0.001"));
+    const RunResult r = runApp("sphError", "-case " + s.c);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    double sum = 0;
+    for (double h : s.heights) sum += h;
+    const std::string csv = readFile(s.c + "/postProcessing/sphError/error.csv");
+    EXPECT_NE(csv.find("given,given"), std::string::npos) << csv;
+    const std::string row = csv.substr(csv.find('\n') + 1);
+    EXPECT_NEAR(std::atof(row.substr(row.find(',') + 1).c_str()), 100 * 41 * 0.001 / sum, 1e-5) << csv;
+}
+
+TEST(SolitaryWave, SphErrorRejectsBadInput) {
+    SyntheticSurface s;
+    const std::string dict = s.c + "/system/sphErrorDict";
+    writeFile(dict, errorDict("fit", "fit", "", "cnoidalWave"));
+    expectRejected(runApp("sphError", "-case " + s.c), {"sphErrorDict", "cnoidalWave", "expected solitaryWave"});
+    writeFile(dict, errorDict("fit", "fit", "    celerity 2;\n"));
+    expectRejected(runApp("sphError", "-case " + s.c), {"sphErrorDict:", "unknown keyword 'celerity'"});
+    writeFile(dict, errorDict("fit", "maybe"));
+    expectRejected(runApp("sphError", "-case " + s.c), {"keyword 'crest'", "expected fit"});
+    writeFile(dict, errorDict("-0.1"));
+    expectRejected(runApp("sphError", "-case " + s.c), {"keyword 'amplitude'", "positive"});
+    writeFile(dict, errorDict("fit", "((1 0.2) (2 0.3))"));
+    expectRejected(runApp("sphError", "-case " + s.c), {"keyword 'crest'", "not the compared time 0"});
+    writeFile(dict, errorDict("fit", "fit", "", "solitaryWave", "(0.5)"));
+    expectRejected(runApp("sphError", "-case " + s.c), {"keyword 'plotTimes'", "not a time directory at or after startTime"});
+    writeFile(dict, errorDict());
+    expectRejected(runApp("sphError", "-case " + s.c + " -time 0.7"), {"-time 0.7", "available times: 0"});
+
+    // gnuplot missing: the numbers are written, the failure to plot is an error saying so.
+    const std::string path = std::getenv("PATH");
+    setenv("PATH", "/nonexistent", 1);
+    const RunResult noPlot = runApp("sphError", "-case " + s.c);
+    setenv("PATH", path.c_str(), 1);
+    expectRejected(noPlot, {"gnuplot was not found", "writePlots off"});
+    EXPECT_TRUE(fs::exists(s.c + "/postProcessing/sphError/error.csv"));
+
+    fs::remove_all(s.c + "/postProcessing");
+    expectRejected(runApp("sphError", "-case " + s.c), {"surface.csv", "run sphSurface first"});
+    fs::remove(dict);
+    expectRejected(runApp("sphError", "-case " + s.c), {dict, "cannot open"});
+    writeFile(dict, errorDict());
+    fs::remove_all(s.c + "/0");
+    expectRejected(runApp("sphError", "-case " + s.c), {"no time directories"});
+}
+
+TEST(SolitaryWave, SphErrorRejects3DCase) {
+    TempDir dir("error3d");
+    copyTutorial("damBreak3D", dir.path, 0.1, 0.05);
+    writeFile(dir.path + "/system/sphErrorDict", errorDict());
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path + " -dp 0.1").exitCode, 0);
+    expectRejected(runApp("sphError", "-case " + dir.path), {"sphErrorDict", "keyword 'solution'", "2D solution", "3D"});
+}
