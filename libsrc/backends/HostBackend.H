@@ -68,7 +68,8 @@ struct HostBackend {
     }
     template <class T>
     static void download(const Array<T>& a, std::vector<T>& host) {
-        host.assign(a.data(), a.data() + a.size());
+        host.resize(a.size());
+        if (a.size()) std::copy(a.data(), a.data() + a.size(), host.data());
     }
     static std::size_t scratchBytes() { return 0; }
 };

@@ -16,7 +16,7 @@ void readPoint(const Dictionary& dict, const std::string& key, int dimension, do
 ControlSettings readControlDict(const std::string& caseDir) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/controlDict");
     dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl", "writeInterval",
-                    "maxCFL", "maxDeltaT", "precision", "backend"});
+                    "maxCFL", "maxDeltaT", "precision", "backend", "guards"});
     ControlSettings c;
     c.startFrom = dict.word("startFrom", {"startTime", "latestTime"}, "latestTime");
     c.startTime = dict.scalar("startTime", 0.0);
@@ -30,6 +30,12 @@ ControlSettings readControlDict(const std::string& caseDir) {
     c.timeStep.maxDeltaT = dict.found("maxDeltaT") ? dict.positiveScalar("maxDeltaT") : 1e30;
     c.precisionBytes = dict.word("precision", {"float", "double"}, "double") == "float" ? 4 : 8;
     c.backend = dict.word("backend", {"auto", "cpu", "cuda"}, "auto");
+    if (dict.found("guards")) {
+        const Dictionary& guards = dict.subDict("guards");
+        guards.checkKeys({"densityBand", "minDeltaTFraction"});
+        if (guards.found("densityBand")) c.densityBand = guards.positiveScalar("densityBand");
+        if (guards.found("minDeltaTFraction")) c.timeStep.minDeltaTFraction = guards.positiveScalar("minDeltaTFraction");
+    }
     return c;
 }
 
@@ -56,7 +62,8 @@ void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
 
 void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/sphSchemes");
-    dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "boundary", "repulsiveCoeffs", "integrator"});
+    dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "densityDiffusion", "deltaSPHCoeffs", "boundary",
+                    "repulsiveCoeffs", "integrator"});
     p.kernel = dict.word("kernel", {"cubicSpline", "wendlandC2"});
     p.viscosity = dict.word("viscosity", {"artificial", "none"});
     if (p.viscosity == "artificial") {
@@ -66,6 +73,15 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
         if (p.tau < 0) coeffs.fail("tau", "must not be negative");
         p.epsilon = coeffs.scalar("epsilon", 0.01);
         if (p.epsilon <= 0) coeffs.fail("epsilon", "must be positive");
+    }
+    p.densityDiffusion = dict.word("densityDiffusion", {"none", "deltaSPH"}, "none");
+    if (p.densityDiffusion == "deltaSPH") {
+        p.delta = 0.1;
+        if (dict.found("deltaSPHCoeffs")) {
+            const Dictionary& coeffs = dict.subDict("deltaSPHCoeffs");
+            coeffs.checkKeys({"delta"});
+            p.delta = coeffs.positiveScalar("delta");
+        }
     }
     dict.word("boundary", {"repulsive"});
     if (dict.found("repulsiveCoeffs")) {

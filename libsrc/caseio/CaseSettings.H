@@ -18,6 +18,7 @@ struct ControlSettings {
     TimeStepControl timeStep;
     int precisionBytes = 8;                // precision float | double
     std::string backend = "auto";          // auto | cpu | cuda
+    double densityBand = 0.5;              // guards { densityBand; }: rho within rho0 (1 +- band)
 };
 
 ControlSettings readControlDict(const std::string& caseDir);

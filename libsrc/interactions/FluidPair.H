@@ -4,19 +4,26 @@
 //   Pi_ij     = -tau mu_ij (c_i + c_j)/(rho_i + rho_j) when u_ij . r_ij < 0,  mu_ij = h u_ij.r_ij/(r^2 + eps h^2)
 // Every factor is symmetric in i and j and grad W is antisymmetric in exact arithmetic AND in floating
 // point (r_ji = -r_ij exactly), so the momentum exchanged by a pair cancels to round-off.
-// Viscous = false compiles the artificial-viscosity branch away (a scene with tau = 0 pays nothing).
+// Density diffusion (delta-SPH, Molteni & Colagrossi 2009) adds to the continuity equation
+//   D_i = delta h c0 sum_j 2 [(rho_j - rho_i) - rho_ij^H] (-F_ij) m_j/rho_j,   grad_i W_ij = r_ij F_ij,
+// with the hydrostatic part rho_ij^H = -rho0 (g . r_ij)/c0^2 taken out (Fourtakas et al. 2019, linearised),
+// so that a still tank keeps its hydrostatic density. It damps the pressure noise of weakly compressible
+// SPH. Each option is a compile-time switch of the Scheme: a scene without it pays nothing.
 #pragma once
 #include "core/Vec.H"
 
 namespace sph {
 
-template <class Real, int Dim, class Kernel, bool Viscous>
+template <class Real, int Dim, class S>
 struct FluidPair {
+    using Kernel = typename S::Kernel;
     Kernel kernel;
     Real mass;
     Real h;
     Real tau;       // artificial viscosity coefficient (seed: 0.01)
     Real epsH2;     // eps h^2, eps = 0.01
+    Real diffusion;           // 2 delta h c0
+    Vec<Real, Dim> rhoGravityOverC2;   // rho0 g / c0^2 (hydrostatic density gradient)
 
     struct Particle {
         Vec<Real, Dim> x, u;
@@ -24,15 +31,17 @@ struct FluidPair {
     };
 
     // Adds neighbour j's contribution to particle i's rates. densitySum is the sum without the
-    // leading rho_i (applied once per particle by the caller).
+    // leading rho_i (applied once per particle by the caller); diffusionSum is added as it is.
     SPH_HD SPH_INLINE void accumulate(const Particle& i, const Particle& j, const Vec<Real, Dim>& rij, Real r2,
-                                      Real& densitySum, Vec<Real, Dim>& acceleration) const {
+                                      Real& densitySum, Real& diffusionSum, Vec<Real, Dim>& acceleration) const {
         const Real F = kernel.gradFactor(msqrt(r2));  // grad_i W_ij = r_ij F
         const Vec<Real, Dim> uij = i.u - j.u;
         const Real ur = dot(uij, rij);
-        densitySum += mass * ur * F / j.rho;
+        const Real volumeF = mass * F / j.rho;
+        densitySum += ur * volumeF;
+        if (S::diffusion) diffusionSum -= diffusion * ((j.rho - i.rho) + dot(rhoGravityOverC2, rij)) * volumeF;
         Real coefficient = (i.p + j.p) / (i.rho * j.rho);
-        if (Viscous && ur < Real(0)) {
+        if (S::viscous && ur < Real(0)) {
             const Real mu = h * ur / (r2 + epsH2);
             coefficient -= tau * mu * (i.c + j.c) / (i.rho + j.rho);
         }

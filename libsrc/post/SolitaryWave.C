@@ -9,9 +9,10 @@ namespace sph {
 
 double SolitaryWave::speed() const { return std::sqrt(gravity * (depth + amplitude)); }
 
+double SolitaryWave::inverseLength() const { return std::sqrt(3 * amplitude / (4 * depth * depth * depth)); }
+
 double SolitaryWave::elevation(double x) const {
-    const double k = std::sqrt(3 * amplitude / (4 * depth * depth * depth));
-    const double s = 1 / std::cosh(k * (x - crest));
+    const double s = 1 / std::cosh(inverseLength() * (x - crest));
     return amplitude * s * s;
 }
 

@@ -15,6 +15,7 @@ struct SolitaryWave {
 
     double speed() const;                  // c = sqrt(g (d + a))
     double elevation(double x) const;      // H at x (a sech^2 of the distance to the crest)
+    double inverseLength() const;          // k = sqrt(3a / (4 d^3)): H = a sech^2(k (x - x_c))
 };
 
 struct ElevationSample {

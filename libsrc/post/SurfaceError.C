@@ -103,7 +103,7 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     s.plotTimesLine = dict.lineOf("plotTimes");
 
     const Dictionary& c = dict.subDict("solitaryWaveCoeffs");
-    c.checkKeys({"depth", "amplitude", "crest", "window", "startTime", "surface", "heightOffset"});
+    c.checkKeys({"depth", "amplitude", "crest", "window", "crestWindow", "startTime", "surface", "heightOffset"});
     s.wave.depth = c.positiveScalar("depth");
     s.wave.gravity = p.gravityMagnitude();
     if (!(s.wave.gravity > 0)) dict.fail("solution", "a solitary wave needs gravity (constant/fluidProperties)");
@@ -114,6 +114,7 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
     s.window[0] = window[0];
     s.window[1] = window[1];
+    s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
     s.startTime = c.scalar("startTime");
     s.surface = c.word("surface", {"particles", "elevation"});
     s.heightOffset = c.scalar("heightOffset");
@@ -179,14 +180,21 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     csv << "time,error_percent,samples,amplitude,crest,amplitude_source,crest_source\n";
     std::vector<PlotFigure> figures;
     for (const TimeDirectory& t : times) {
-        const std::vector<ElevationSample> samples = surfaceSamples(caseDir, t, s);
+        std::vector<ElevationSample> samples = surfaceSamples(caseDir, t, s);
         if (samples.empty())
             throw FatalError("time " + t.name + ": no surface samples in the window (" + number(s.window[0]) + " " +
                              number(s.window[1]) + ") of " + s.dictPath);
         SurfaceErrorRow row;
         row.time = t.value;
-        row.samples = samples.size();
         row.wave = fitSolitaryWave(s.wave, t.value, samples);
+        if (s.crestWindow > 0) {
+            const double halfWidth = s.crestWindow / row.wave.inverseLength();
+            samples.erase(std::remove_if(samples.begin(), samples.end(),
+                                         [&](const ElevationSample& e) { return std::abs(e.x - row.wave.crest) > halfWidth; }),
+                          samples.end());
+            if (samples.empty()) throw FatalError("time " + t.name + ": no surface samples within crestWindow of the crest");
+        }
+        row.samples = samples.size();
         std::vector<double> analytic, detected;
         for (const ElevationSample& e : samples) {
             analytic.push_back(row.wave.elevation(e.x));

@@ -35,6 +35,9 @@ struct SurfaceErrorSettings {
     std::string surface = "particles";    // particles | elevation
     double heightOffset = 0;
     double window[2] = {0, 0};
+    // crestWindow n: Eq. 15 only where |x - x_c| <= n / k, the body of the wave (sech^2(n) of the
+    // amplitude at the edges); 0: the whole window.
+    double crestWindow = 0;
     double startTime = 0;
     bool writePlots = true;
     std::vector<double> plotTimes;

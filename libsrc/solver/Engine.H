@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 #include "caseio/CaseState.H"
 #include "solver/Parameters.H"
 
@@ -13,6 +14,13 @@ struct StepReport {
     double deltaT = 0;
     double maxSignal = 0;        // max (c + |u|) over fluid particles, start of step
     double maxAcceleration = 0;  // max |a|, start of step
+    int guard = 0;               // worst GuardCheck code after the step (0: every particle good)
+};
+
+// What a failed guard found, for the diagnostic: up to a few offending particles.
+struct GuardReport {
+    std::string what;
+    std::vector<std::string> particles;  // "id 123 at (x, y): rho = ..." lines
 };
 
 class Engine {
@@ -22,6 +30,8 @@ public:
     virtual void upload(const CaseState& state) = 0;
     // Copies the current state back (only at write times).
     virtual void download(CaseState& state) const = 0;
+    // After a step whose guard failed: returns to the state before it (the last good one).
+    virtual void restorePreviousStep() = 0;
     // One RK2 step: rates at the start, dt from `control` (not beyond untilWrite), midpoint, final.
     virtual StepReport step(const TimeStepControl& control, double untilWrite) = 0;
     virtual double time() const = 0;

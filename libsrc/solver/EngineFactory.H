@@ -1,6 +1,6 @@
 // Turns the run-time scheme choices into template arguments, once, at start. Used by the host and the
-// CUDA instantiation files with their backend; the instantiations are kernel x viscosity x bodies x
-// dimension x precision = 32 per backend.
+// CUDA instantiation files with their backend; the instantiations are kernel x viscosity x diffusion x
+// bodies x dimension x precision = 64 per backend.
 #pragma once
 #include <memory>
 #include "core/FatalError.H"
@@ -10,16 +10,22 @@
 
 namespace sph {
 
-template <class B, class Real, int Dim, class Kernel, bool Viscous>
+template <class B, class Real, int Dim, class Kernel, bool Viscous, bool Diffusion>
 std::unique_ptr<Engine> makeWithBodies(const PhysicsParameters& p) {
-    if (p.bodies.empty()) return std::make_unique<EngineImpl<B, Real, Dim, Kernel, Viscous, false>>(p);
-    return std::make_unique<EngineImpl<B, Real, Dim, Kernel, Viscous, true>>(p);
+    if (p.bodies.empty()) return std::make_unique<EngineImpl<B, Real, Dim, Scheme<Kernel, Viscous, Diffusion, false>>>(p);
+    return std::make_unique<EngineImpl<B, Real, Dim, Scheme<Kernel, Viscous, Diffusion, true>>>(p);
+}
+
+template <class B, class Real, int Dim, class Kernel, bool Viscous>
+std::unique_ptr<Engine> makeWithDiffusion(const PhysicsParameters& p) {
+    if (p.diffusive()) return makeWithBodies<B, Real, Dim, Kernel, Viscous, true>(p);
+    return makeWithBodies<B, Real, Dim, Kernel, Viscous, false>(p);
 }
 
 template <class B, class Real, int Dim, class Kernel>
 std::unique_ptr<Engine> makeWithViscosity(const PhysicsParameters& p) {
-    if (p.viscous()) return makeWithBodies<B, Real, Dim, Kernel, true>(p);
-    return makeWithBodies<B, Real, Dim, Kernel, false>(p);
+    if (p.viscous()) return makeWithDiffusion<B, Real, Dim, Kernel, true>(p);
+    return makeWithDiffusion<B, Real, Dim, Kernel, false>(p);
 }
 
 template <class B, class Real, int Dim>

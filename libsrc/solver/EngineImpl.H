@@ -14,17 +14,19 @@
 
 namespace sph {
 
-template <class B, class Real, int Dim, class Kernel, bool Viscous, bool Bodies>
+template <class B, class Real, int Dim, class S>
 class EngineImpl final : public Engine {
+    using Kernel = typename S::Kernel;
     template <class T>
     using Array = typename B::template Array<T>;
 
 public:
     explicit EngineImpl(const PhysicsParameters& p)
         : params_(p), kernel_(p.h), eos_(p.rho0, p.P0, p.gamma, p.chi) {
-        pair_ = FluidPair<Real, Dim, Kernel, Viscous>{kernel_, Real(p.mass), Real(p.h), Real(p.tau),
-                                                       Real(p.epsilon * p.h * p.h)};
         const double c0 = p.soundSpeed();
+        pair_ = FluidPair<Real, Dim, S>{kernel_, Real(p.mass), Real(p.h), Real(p.tau), Real(p.epsilon * p.h * p.h),
+                                        Real(2 * p.delta * p.h * c0), {}};
+        for (int d = 0; d < Dim; ++d) pair_.rhoGravityOverC2[d] = Real(p.rho0 * p.gravity[d] / (c0 * c0));
         const double g = p.gravityMagnitude();
         for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -p.gravity[d] / g : 0.0;
         wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionCoefficient * c0 * c0 / p.h), Real(0.5 / p.h),
@@ -120,12 +122,35 @@ public:
         }
         evaluateRates(midHeight);
         B::forEach(n_, CorrectFullStep<Real, Dim>{view(), Real(dt)});
+        last_ = {time_, previousDeltaT_, bodyHeight_};
         bodyHeight_ = endHeight;
 
         time_ = dt == untilWrite ? writeTime : time_ + dt;
         previousDeltaT_ = dt;
         ++step_;
+        GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
+                                    Real(params_.rho0 * (1 + params_.densityBand))};
+        for (int d = 0; d < Dim; ++d) {
+            guard.lo[d] = Real(params_.domainMin[d]);
+            guard.hi[d] = Real(params_.domainMax[d]);
+        }
+        Real worst = 0, unused = 0;
+        B::max2(n_, guard, worst, unused);
+        report.guard = static_cast<int>(worst);
         return report;
+    }
+
+    // The start-of-step state is still in x0/u0/rho0 (the step only wrote x/u/rho after it).
+    void restorePreviousStep() override {
+        for (int d = 0; d < Dim; ++d) {
+            x_[d].swap(x0_[d]);
+            u_[d].swap(u0_[d]);
+        }
+        rho_.swap(rho0_);
+        time_ = last_.time;
+        previousDeltaT_ = last_.previousDeltaT;
+        bodyHeight_ = last_.bodyHeight;
+        --step_;
     }
 
     double time() const override { return time_; }
@@ -133,8 +158,8 @@ public:
     std::string describe() const override {
         std::ostringstream o;
         o << B::name << ", " << (sizeof(Real) == 4 ? "float" : "double") << ", " << Dim << "D, kernel "
-          << Kernel::name << ", viscosity " << (Viscous ? "artificial" : "none") << ", "
-          << (Bodies ? "moving bodies" : "no moving body");
+          << Kernel::name << ", viscosity " << (S::viscous ? "artificial" : "none") << ", density diffusion "
+          << (S::diffusion ? "delta-SPH" : "none") << ", " << (S::bodies ? "moving bodies" : "no moving body");
         return o.str();
     }
 
@@ -193,7 +218,7 @@ private:
                 s.group[b + 1].velocity[d] = Real(speed * up_[d]);
             }
         }
-        B::forEach(n_, EvaluateRates<Real, Dim, Kernel, Viscous, Bodies>{
+        B::forEach(n_, EvaluateRates<Real, Dim, S>{
                            view(), grid_, cellStart_.data(), s, pair_, wall_, Real(4 * params_.h * params_.h), gravity_});
     }
 
@@ -204,7 +229,7 @@ private:
         const int groups = 1 + static_cast<int>(params_.bodies.size());
         if (groups > maxSolidGroups)
             throw FatalError("at most " + std::to_string(maxSolidGroups - 1) + " moving bodies are supported");
-        if (!Bodies && groups > 1) throw FatalError("internal: engine without bodies given a case with bodies");
+        if (!S::bodies && groups > 1) throw FatalError("internal: engine without bodies given a case with bodies");
         solidHost_ = CaseState();
         std::vector<int> groupCellStart;
         SolidView<Real, Dim> view{};
@@ -272,7 +297,7 @@ private:
     PhysicsParameters params_;
     Kernel kernel_;
     Tait<Real> eos_;
-    FluidPair<Real, Dim, Kernel, Viscous> pair_{};
+    FluidPair<Real, Dim, S> pair_{};
     RepulsiveWall<Real, Dim> wall_{};
     Vec<Real, Dim> gravity_{};
     double cellSize_ = 0;
@@ -286,6 +311,7 @@ private:
     Array<Real> rho_, rho0_, p_, c_, drho_;
     Array<int> id_, idSpare_, cell_, order_, cellStart_;
     std::vector<double> bodyHeight_;
+    struct { double time; double previousDeltaT; std::vector<double> bodyHeight; } last_{};
 
     Array<Real> solidX_[Dim], solidNormal_[Dim];
     Array<int> solidCellStart_;

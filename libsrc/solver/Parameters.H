@@ -18,21 +18,26 @@ struct PhysicsParameters {
     std::string kernel = "cubicSpline";
     std::string viscosity = "artificial";
     double tau = 0.01, epsilon = 0.01;
+    std::string densityDiffusion = "none";  // none | deltaSPH
+    double delta = 0.1;
     double repulsionCoefficient = 0.01;  // A = coefficient c0^2 / h
     double solidSpacing = 0;             // boundary particle spacing (Monaghan-Kos db)
     double stillWaterLevel = 0;          // height of the initial free surface (Monaghan-Kos eps(z))
     double stillWaterDepth = 1;          // h0: initial depth of the fluid
     std::vector<BodyMotion> bodies;
+    double densityBand = 0.5;            // guard: density must stay within rho0 (1 +- band)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }
     double gravityMagnitude() const;
     bool viscous() const { return viscosity != "none" && tau > 0; }
+    bool diffusive() const { return densityDiffusion != "none" && delta > 0; }
 };
 
 // Time-step control (host side): seed's CFL condition, cut at once, grown by at most 20% a step,
 // capped by maxDeltaT, and shortened to land exactly on the next write time.
 struct TimeStepControl {
+    double minDeltaTFraction = 1e-4;   // guard: dt below this fraction of the first dt is a collapse
     double maxCFL = 0.2;
     double maxDeltaT = 1e30;
     double growth = 1.2;

@@ -67,6 +67,35 @@ void writeTime(const std::string& caseDir, const CaseState& state, const Physics
     writeSeries(caseDir);
 }
 
+// Names the violated guard and the first offending particles (id, position, field and value).
+std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double band) {
+    std::ostringstream o;
+    int shown = 0, count = 0;
+    for (std::size_t i = 0; i < s.fluidCount(); ++i) {
+        std::string problem;
+        bool finite = std::isfinite(s.density[i]);
+        bool inside = true;
+        for (int d = 0; d < s.dimension; ++d) {
+            finite = finite && std::isfinite(s.position[d][i]) && std::isfinite(s.velocity[d][i]);
+            inside = inside && s.position[d][i] >= p.domainMin[d] && s.position[d][i] <= p.domainMax[d];
+        }
+        if (!finite) problem = "non-finite value";
+        else if (!inside) problem = "left the domain";
+        else if (std::abs(s.density[i] / p.rho0 - 1) > band)
+            problem = "density outside rho0 (1 +- " + std::to_string(band) + ")";
+        if (problem.empty()) continue;
+        ++count;
+        if (shown++ < 5) {
+            o << "\n    particle id " << s.fluidId[i] << ": " << problem << ", position (";
+            for (int d = 0; d < s.dimension; ++d) o << (d ? " " : "") << s.position[d][i];
+            o << "), velocity (";
+            for (int d = 0; d < s.dimension; ++d) o << (d ? " " : "") << s.velocity[d][i];
+            o << "), density " << s.density[i];
+        }
+    }
+    return std::to_string(count) + " particle(s) failed:" + o.str();
+}
+
 std::string seconds(double s) {
     std::ostringstream o;
     if (s < 120) o << std::fixed << std::setprecision(1) << s << " s";
@@ -80,7 +109,8 @@ std::string seconds(double s) {
 int runSolve(const SolveOptions& o) {
     const std::string caseDir = checkCaseDir(o.caseDir);
     const ControlSettings control = readControlDict(caseDir);
-    const PhysicsParameters params = readPhysics(caseDir);
+    PhysicsParameters params = readPhysics(caseDir);
+    params.densityBand = control.densityBand;
     const TimeDirectory start = startDirectory(caseDir, o, control);
     CaseState state = readStateFile(caseDir + "/" + start.name + "/" + stateFileName);
     if (state.dimension != params.dimension)
@@ -159,12 +189,33 @@ int runSolve(const SolveOptions& o) {
     };
 
     const double wi = control.writeInterval;
+    double firstDeltaT = 0;
     while (engine->time() < control.endTime) {
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
         const double nextWrite = std::min(k * wi, control.endTime);
         last = engine->step(control.timeStep, nextWrite);
         ++steps;
         ++stepsSinceWrite;
+        if (firstDeltaT == 0) firstDeltaT = last.deltaT;
+        const bool landing = engine->time() == nextWrite;  // a landing step may be legitimately short
+        const bool collapsed = !landing && last.deltaT < control.timeStep.minDeltaTFraction * firstDeltaT;
+        if (last.guard || collapsed) {
+            engine->download(state);
+            const std::string diagnosis =
+                collapsed ? "the time step collapsed: deltaT = " + std::to_string(last.deltaT) + " < " +
+                                std::to_string(control.timeStep.minDeltaTFraction) + " x the first deltaT " +
+                                std::to_string(firstDeltaT) + " (max|a| = " + std::to_string(last.maxAcceleration) +
+                                ", max(c+|u|) = " + std::to_string(last.maxSignal) + ")"
+                          : diagnoseGuard(state, params, control.densityBand);
+            engine->restorePreviousStep();
+            engine->download(state);
+            writeTime(caseDir, state, params);
+            std::cerr << "\n" << fatalPrefix() << "\nguard failed at step " << state.step + 1 << " (Time = "
+                      << timeName(state.time) << " + " << last.deltaT << "): " << diagnosis
+                      << "\nThe last good state is written to " << caseDir << "/" << timeName(state.time) << "\n"
+                      << std::endl;
+            return 3;
+        }
         if (engine->time() == nextWrite || stopSignal) {
             engine->download(state);
             writeTime(caseDir, state, params);

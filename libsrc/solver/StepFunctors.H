@@ -7,6 +7,7 @@
 #include "integrators/RungeKutta2.H"
 #include "interactions/FluidPair.H"
 #include "interactions/RepulsiveWall.H"
+#include "interactions/Scheme.H"
 
 namespace sph {
 
@@ -81,18 +82,18 @@ struct GatherSorted {
 };
 
 // Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the repulsive walls).
-template <class Real, int Dim, class Kernel, bool Viscous, bool Bodies>
+template <class Real, int Dim, class S>
 struct EvaluateRates {
     FluidView<Real, Dim> f;
     CellGrid<Real, Dim> grid;
     const int* cellStart;
     SolidView<Real, Dim> s;
-    FluidPair<Real, Dim, Kernel, Viscous> pair;
+    FluidPair<Real, Dim, S> pair;
     RepulsiveWall<Real, Dim> wall;
     Real support2;
     Vec<Real, Dim> gravity;
 
-    using Particle = typename FluidPair<Real, Dim, Kernel, Viscous>::Particle;
+    using Particle = typename FluidPair<Real, Dim, S>::Particle;
 
     SPH_HD SPH_INLINE Particle particle(int j) const {
         Particle q;
@@ -106,7 +107,7 @@ struct EvaluateRates {
 
     SPH_HD void operator()(int i) const {
         const Particle pi = particle(i);
-        Real densitySum = Real(0);
+        Real densitySum = Real(0), diffusionSum = Real(0);
         Vec<Real, Dim> acceleration = Vec<Real, Dim>::zero();
 
         int c[Dim];
@@ -116,11 +117,11 @@ struct EvaluateRates {
                 const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
                 const Real r2 = dot(rij, rij);
                 if (r2 >= support2 || j == i) continue;
-                pair.accumulate(pi, particle(j), rij, r2, densitySum, acceleration);
+                pair.accumulate(pi, particle(j), rij, r2, densitySum, diffusionSum, acceleration);
             }
         });
 
-        const int groups = Bodies ? s.groups : 1;
+        const int groups = S::bodies ? s.groups : 1;
         const Real depthEps = wall.depthFactor(pi.x);
         for (int g = 0; g < groups; ++g) {
             const SolidGroupView<Real, Dim>& group = s.group[g];
@@ -137,7 +138,7 @@ struct EvaluateRates {
 
         acceleration += gravity;
         store<Real, Dim>(f.a, i, acceleration);
-        f.drho[i] = pi.rho * densitySum;
+        f.drho[i] = pi.rho * densitySum + diffusionSum;
     }
 };
 
@@ -149,6 +150,33 @@ struct SignalAndAcceleration {
         const Vec<Real, Dim> u = load<Real, Dim>(f.u, i), a = load<Real, Dim>(f.a, i);
         signal = f.c[i] + msqrt(dot(u, u));
         acceleration = msqrt(dot(a, a));
+    }
+};
+
+// Guards after each step, cheap enough for every step (one pass over x, u, rho): 3 = a non-finite
+// value, 2 = a particle outside the domain, 1 = density outside [rho0 (1 - band), rho0 (1 + band)].
+// The max over particles is the worst violation (0: all good).
+template <class Real, int Dim>
+struct GuardCheck {
+    FluidView<Real, Dim> f;
+    Real lo[Dim], hi[Dim];
+    Real rhoMin, rhoMax;
+    SPH_HD SPH_INLINE Real code(int i) const {
+        const Real rho = f.rho[i];
+        bool finite = rho == rho && mabs(rho) < Real(1e30);
+        bool inside = true;
+        for (int d = 0; d < Dim; ++d) {
+            const Real x = f.x[d][i], u = f.u[d][i];
+            finite = finite && x == x && u == u && mabs(u) < Real(1e30);
+            inside = inside && x >= lo[d] && x <= hi[d];
+        }
+        if (!finite) return Real(3);
+        if (!inside) return Real(2);
+        return rho < rhoMin || rho > rhoMax ? Real(1) : Real(0);
+    }
+    SPH_HD void operator()(int i, Real& worst, Real& unused) const {
+        worst = code(i);
+        unused = Real(0);
     }
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include "eos/Tait.H"
 #include "interactions/FluidPair.H"
+#include "interactions/Scheme.H"
 #include "kernels/CubicSpline.H"
 #include "kernels/WendlandC2.H"
 
@@ -81,16 +82,16 @@ TEST(EquationOfState, TaitPressureAndSoundSpeed) {
 }
 
 TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
-    using Pair = FluidPair<double, 2, CubicSpline<double, 2>, true>;
+    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, true, true, false>>;
     const double h = 0.013;
-    const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0.05, 0.01 * h * h};
+    const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0.05, 0.01 * h * h, 2 * 0.1 * h * 20, {{0, -1000 * 9.81 / 400}}};
     Pair::Particle a{{{0.1, 0.2}}, {{0.3, -0.1}}, 1003, 420, 20.3};
     Pair::Particle b{{{0.111, 0.207}}, {{-0.2, 0.05}}, 998, -30, 19.9};
     Vec<double, 2> rab = a.x - b.x, rba = b.x - a.x;
-    double dA = 0, dB = 0;
+    double dA = 0, dB = 0, diffA = 0, diffB = 0;
     Vec<double, 2> accA = Vec<double, 2>::zero(), accB = Vec<double, 2>::zero();
-    pair.accumulate(a, b, rab, dot(rab, rab), dA, accA);
-    pair.accumulate(b, a, rba, dot(rba, rba), dB, accB);
+    pair.accumulate(a, b, rab, dot(rab, rab), dA, diffA, accA);
+    pair.accumulate(b, a, rba, dot(rba, rba), dB, diffB, accB);
     // Equal masses: the accelerations are exactly opposite.
     EXPECT_EQ(accA[0], -accB[0]);
     EXPECT_EQ(accA[1], -accB[1]);
@@ -98,4 +99,26 @@ TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
     // Approaching particles (u_ab . r_ab < 0) compress: density rises on both.
     EXPECT_GT(dA, 0.0);
     EXPECT_GT(dB, 0.0);
+    // Diffusion moves density from the denser particle a to b.
+    EXPECT_LT(diffA, 0.0);
+    EXPECT_GT(diffB, 0.0);
+}
+
+TEST(FluidPair, DensityDiffusionLeavesHydrostaticDensityAlone) {
+    // Two particles one above the other with the hydrostatic density difference rho0 g dz / c0^2:
+    // the corrected delta-SPH term vanishes (Fourtakas et al. 2019), the uncorrected one would not.
+    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, false, true, false>>;
+    const double h = 0.013, c0 = 20, g = 9.81, dz = 0.01;
+    const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0, 0.01 * h * h, 2 * 0.1 * h * c0, {{0, -1000 * g / (c0 * c0)}}};
+    Pair::Particle upper{{{0.0, dz}}, {{0, 0}}, 1000, 0, c0};
+    Pair::Particle lower{{{0.0, 0.0}}, {{0, 0}}, 1000 + 1000 * g * dz / (c0 * c0), 0, c0};
+    Vec<double, 2> r = upper.x - lower.x;
+    double d = 0, diffusion = 0;
+    Vec<double, 2> acc = Vec<double, 2>::zero();
+    pair.accumulate(upper, lower, r, dot(r, r), d, diffusion, acc);
+    EXPECT_NEAR(diffusion, 0.0, 1e-9);
+    Pair::Particle denser = lower;
+    denser.rho += 1;
+    pair.accumulate(upper, denser, r, dot(r, r), d, diffusion, acc);
+    EXPECT_GT(diffusion, 1e-3);
 }

@@ -29,11 +29,16 @@ static int sphError(int argc, char** argv) {
     std::cout << "sphError: " << caseDir << "\n  solution " << settings.solution << ", amplitude "
               << (settings.wave.fitAmplitude ? "fitted" : "given") << ", crest "
               << (settings.wave.crest == sph::SolitaryWaveModel::Crest::fit ? "fitted" : "given") << ", samples: "
-              << settings.surface << " in x = [" << settings.window[0] << ", " << settings.window[1] << "]\n\n";
+              << settings.surface << " in x = [" << settings.window[0] << ", " << settings.window[1] << "]"
+              << (settings.crestWindow > 0 ? ", error within " + std::to_string(settings.crestWindow) + "/k of the crest"
+                                           : std::string())
+              << "\n\n";
     const sph::SurfaceErrorSummary s = sph::compareSurface(caseDir, times, settings, std::cout);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "\nMean relative error = " << s.meanError << " % over " << s.rows.size() << " times in ["
-              << sph::timeName(s.rows.front().time) << ", " << sph::timeName(s.rows.back().time) << "]\n"
+              << sph::timeName(s.rows.front().time) << ", " << sph::timeName(s.rows.back().time) << "]"
+              << (settings.crestWindow > 0 ? " (|x - x_c| <= " + std::to_string(settings.crestWindow) + "/k)" : std::string())
+              << "\n"
               << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "")
               << "\nExecutionTime = " << seconds << " s\n\nEnd\n";
     return 0;
