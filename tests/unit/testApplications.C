@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "TestSupport.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
+#include "caseio/TimeDirectories.H"
 #include "eos/Tait.H"
 
 namespace fs = std::filesystem;
@@ -257,4 +259,41 @@ TEST(BadInput, TruncatedOrCorruptParticleFile) {
     expectRejected(runApp("sphSolve", "-case " + t.c), {"0.05/particles.bin", "not a particle file"});
     writeFile(file, corrupt);
     EXPECT_EQ(resultsDigest(t.c), before);
+}
+
+TEST(Guards, ParticleLeavingTheDomainStopsWithLastGoodState) {
+    // Gravity pointing up in an open-top tank: the water falls out through the top and leaves the
+    // domain (0.3 m above it) within 0.3 s.
+    TempDir dir("guard");
+    writeTankCase(dir.path, 0.02, 0.4, 0.2, 1.0, 0.1);
+    setEntry(dir.path + "/constant/fluidProperties", "gravity", "(0 9.81)");
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    const RunResult r = runApp("sphSolve", "-case " + dir.path);
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("guard failed"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("left the domain"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("particle id"), std::string::npos) << r.output;
+    // The last good state is a complete time directory after the last regular write, inside the domain.
+    std::vector<double> times;
+    for (const auto& e : fs::directory_iterator(dir.path))
+        if (e.is_directory() && fs::exists(e.path() / "particles.bin")) times.push_back(std::stod(e.path().filename().string()));
+    std::sort(times.begin(), times.end());
+    ASSERT_FALSE(times.empty());
+    EXPECT_GT(times.back(), 0.1);
+    EXPECT_LT(times.back(), 0.3);
+    EXPECT_GT(std::abs(times.back() / 0.1 - std::round(times.back() / 0.1)), 1e-6);  // not a regular write
+    const sph::PhysicsParameters p = sph::readPhysics(dir.path);
+    const sph::CaseState s = sph::readStateFile(dir.path + "/" + sph::timeName(times.back()) + "/particles.bin");
+    for (std::size_t i = 0; i < s.fluidCount(); ++i) EXPECT_LE(s.position[1][i], p.domainMax[1]);
+}
+
+TEST(Guards, DensityBandIsEnforced) {
+    TempDir dir("band");
+    writeTankCase(dir.path, 0.02, 0.4, 0.2, 0.2, 0.1);
+    writeFile(dir.path + "/system/controlDict",
+              readFile(dir.path + "/system/controlDict") + "guards { densityBand 1e-6; }\n");
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    const RunResult r = runApp("sphSolve", "-case " + dir.path);
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("density outside rho0 (1 +- 0.000001)"), std::string::npos) << r.output;
 }
