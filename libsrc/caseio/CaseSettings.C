@@ -62,10 +62,17 @@ void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
 
 void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/sphSchemes");
-    dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "densityDiffusion", "deltaSPHCoeffs", "boundary",
-                    "repulsiveCoeffs", "integrator"});
+    dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "laminarCoeffs", "densityDiffusion", "deltaSPHCoeffs",
+                    "boundary", "repulsiveCoeffs", "integrator"});
     p.kernel = dict.word("kernel", {"cubicSpline", "wendlandC2"});
-    p.viscosity = dict.word("viscosity", {"artificial", "none"});
+    p.viscosity = dict.word("viscosity", {"artificial", "laminar", "none"});
+    if (p.viscosity == "laminar") {
+        const Dictionary& coeffs = dict.subDict("laminarCoeffs");
+        coeffs.checkKeys({"nu", "epsilon"});
+        p.nu = coeffs.positiveScalar("nu");
+        p.epsilon = coeffs.scalar("epsilon", 0.01);
+        if (p.epsilon <= 0) coeffs.fail("epsilon", "must be positive");
+    }
     if (p.viscosity == "artificial") {
         const Dictionary& coeffs = dict.subDict("artificialCoeffs");
         coeffs.checkKeys({"tau", "epsilon"});
@@ -89,7 +96,7 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
         coeffs.checkKeys({"coefficient"});
         p.repulsionCoefficient = coeffs.positiveScalar("coefficient");
     }
-    dict.word("integrator", {"rungeKutta2"});
+    p.integrator = dict.word("integrator", {"rungeKutta2", "symplectic"});
 }
 
 void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {

@@ -2,6 +2,8 @@
 //   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad W_ij
 //   du_i/dt   = - sum_j m_j ((P_i + P_j)/(rho_i rho_j) + Pi_ij) grad W_ij + g
 //   Pi_ij     = -tau mu_ij (c_i + c_j)/(rho_i + rho_j) when u_ij . r_ij < 0,  mu_ij = h u_ij.r_ij/(r^2 + eps h^2)
+// or, with laminar viscosity (Lo & Shao 2002, after Morris et al. 1997), instead of Pi_ij:
+//   du_i/dt  += sum_j m_j 4 nu (r_ij . grad W_ij) / ((rho_i + rho_j)(r^2 + eps h^2)) u_ij
 // Every factor is symmetric in i and j and grad W is antisymmetric in exact arithmetic AND in floating
 // point (r_ji = -r_ij exactly), so the momentum exchanged by a pair cancels to round-off.
 // Density diffusion (delta-SPH, Molteni & Colagrossi 2009) adds to the continuity equation
@@ -11,6 +13,7 @@
 // SPH. Each option is a compile-time switch of the Scheme: a scene without it pays nothing.
 #pragma once
 #include "core/Vec.H"
+#include "interactions/Scheme.H"
 
 namespace sph {
 
@@ -20,7 +23,7 @@ struct FluidPair {
     Kernel kernel;
     Real mass;
     Real h;
-    Real tau;       // artificial viscosity coefficient (seed: 0.01)
+    Real tau;       // artificial viscosity coefficient (seed: 0.01); for laminar viscosity: 4 nu
     Real epsH2;     // eps h^2, eps = 0.01
     Real diffusion;           // 2 delta h c0
     Vec<Real, Dim> rhoGravityOverC2;   // rho0 g / c0^2 (hydrostatic density gradient)
@@ -41,11 +44,13 @@ struct FluidPair {
         densitySum += ur * volumeF;
         if (S::diffusion) diffusionSum -= diffusion * ((j.rho - i.rho) + dot(rhoGravityOverC2, rij)) * volumeF;
         Real coefficient = (i.p + j.p) / (i.rho * j.rho);
-        if (S::viscous && ur < Real(0)) {
+        if (S::viscosity == Viscosity::artificial && ur < Real(0)) {
             const Real mu = h * ur / (r2 + epsH2);
             coefficient -= tau * mu * (i.c + j.c) / (i.rho + j.rho);
         }
         acceleration -= (mass * coefficient * F) * rij;
+        if (S::viscosity == Viscosity::laminar)
+            acceleration += (mass * tau * r2 * F / ((i.rho + j.rho) * (r2 + epsH2))) * uij;
     }
 };
 

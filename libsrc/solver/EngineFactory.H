@@ -1,6 +1,6 @@
 // Turns the run-time scheme choices into template arguments, once, at start. Used by the host and the
-// CUDA instantiation files with their backend; the instantiations are kernel x viscosity x diffusion x
-// bodies x dimension x precision = 64 per backend.
+// CUDA instantiation files with their backend; the instantiations are kernel (2) x viscosity (3) x
+// diffusion (2) x bodies (2) x dimension (2) x precision (2) = 96 per backend.
 #pragma once
 #include <memory>
 #include "core/FatalError.H"
@@ -10,13 +10,13 @@
 
 namespace sph {
 
-template <class B, class Real, int Dim, class Kernel, bool Viscous, bool Diffusion>
+template <class B, class Real, int Dim, class Kernel, Viscosity Viscous, bool Diffusion>
 std::unique_ptr<Engine> makeWithBodies(const PhysicsParameters& p) {
     if (p.bodies.empty()) return std::make_unique<EngineImpl<B, Real, Dim, Scheme<Kernel, Viscous, Diffusion, false>>>(p);
     return std::make_unique<EngineImpl<B, Real, Dim, Scheme<Kernel, Viscous, Diffusion, true>>>(p);
 }
 
-template <class B, class Real, int Dim, class Kernel, bool Viscous>
+template <class B, class Real, int Dim, class Kernel, Viscosity Viscous>
 std::unique_ptr<Engine> makeWithDiffusion(const PhysicsParameters& p) {
     if (p.diffusive()) return makeWithBodies<B, Real, Dim, Kernel, Viscous, true>(p);
     return makeWithBodies<B, Real, Dim, Kernel, Viscous, false>(p);
@@ -24,8 +24,9 @@ std::unique_ptr<Engine> makeWithDiffusion(const PhysicsParameters& p) {
 
 template <class B, class Real, int Dim, class Kernel>
 std::unique_ptr<Engine> makeWithViscosity(const PhysicsParameters& p) {
-    if (p.viscous()) return makeWithDiffusion<B, Real, Dim, Kernel, true>(p);
-    return makeWithDiffusion<B, Real, Dim, Kernel, false>(p);
+    if (p.viscosity == "laminar" && p.nu > 0) return makeWithDiffusion<B, Real, Dim, Kernel, Viscosity::laminar>(p);
+    if (p.viscosity == "artificial" && p.tau > 0) return makeWithDiffusion<B, Real, Dim, Kernel, Viscosity::artificial>(p);
+    return makeWithDiffusion<B, Real, Dim, Kernel, Viscosity::none>(p);
 }
 
 template <class B, class Real, int Dim>

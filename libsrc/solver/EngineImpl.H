@@ -24,7 +24,8 @@ public:
     explicit EngineImpl(const PhysicsParameters& p)
         : params_(p), kernel_(p.h), eos_(p.rho0, p.P0, p.gamma, p.chi) {
         const double c0 = p.soundSpeed();
-        pair_ = FluidPair<Real, Dim, S>{kernel_, Real(p.mass), Real(p.h), Real(p.tau), Real(p.epsilon * p.h * p.h),
+        const double viscosityCoefficient = S::viscosity == Viscosity::laminar ? 4 * p.nu : p.tau;
+        pair_ = FluidPair<Real, Dim, S>{kernel_, Real(p.mass), Real(p.h), Real(viscosityCoefficient), Real(p.epsilon * p.h * p.h),
                                         Real(2 * p.delta * p.h * c0), {}};
         for (int d = 0; d < Dim; ++d) pair_.rhoGravityOverC2[d] = Real(p.rho0 * p.gravity[d] / (c0 * c0));
         const double g = p.gravityMagnitude();
@@ -121,7 +122,8 @@ public:
             endHeight[b] = rk2Scalar(bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
         }
         evaluateRates(midHeight);
-        B::forEach(n_, CorrectFullStep<Real, Dim>{view(), Real(dt)});
+        if (symplectic_) B::forEach(n_, CorrectSymplectic<Real, Dim>{view(), Real(dt)});
+        else B::forEach(n_, CorrectFullStep<Real, Dim>{view(), Real(dt)});
         last_ = {time_, previousDeltaT_, bodyHeight_};
         bodyHeight_ = endHeight;
 
@@ -158,7 +160,9 @@ public:
     std::string describe() const override {
         std::ostringstream o;
         o << B::name << ", " << (sizeof(Real) == 4 ? "float" : "double") << ", " << Dim << "D, kernel "
-          << Kernel::name << ", viscosity " << (S::viscous ? "artificial" : "none") << ", density diffusion "
+          << Kernel::name << ", viscosity "
+          << (S::viscosity == Viscosity::artificial ? "artificial" : S::viscosity == Viscosity::laminar ? "laminar" : "none")
+          << ", " << params_.integrator << ", density diffusion "
           << (S::diffusion ? "delta-SPH" : "none") << ", " << (S::bodies ? "moving bodies" : "no moving body");
         return o.str();
     }
@@ -301,6 +305,7 @@ private:
     RepulsiveWall<Real, Dim> wall_{};
     Vec<Real, Dim> gravity_{};
     double cellSize_ = 0;
+    bool symplectic_ = params_.integrator == "symplectic";
     CellGrid<Real, Dim> grid_{};
     double up_[3] = {0, 0, 0};
 

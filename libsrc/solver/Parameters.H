@@ -16,8 +16,10 @@ struct PhysicsParameters {
     double gravity[3] = {0, 0, 0};
     // schemes
     std::string kernel = "cubicSpline";
-    std::string viscosity = "artificial";
+    std::string viscosity = "artificial";  // artificial | laminar | none
     double tau = 0.01, epsilon = 0.01;
+    double nu = 1e-6;                      // kinematic viscosity for laminar [m^2/s]
+    std::string integrator = "rungeKutta2";  // rungeKutta2 | symplectic
     std::string densityDiffusion = "none";  // none | deltaSPH
     double delta = 0.1;
     double repulsionCoefficient = 0.01;  // A = coefficient c0^2 / h
@@ -30,7 +32,6 @@ struct PhysicsParameters {
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }
     double gravityMagnitude() const;
-    bool viscous() const { return viscosity != "none" && tau > 0; }
     bool diffusive() const { return densityDiffusion != "none" && delta > 0; }
 };
 

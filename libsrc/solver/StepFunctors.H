@@ -215,4 +215,22 @@ struct CorrectFullStep {
     }
 };
 
+// Symplectic corrector (position Verlet as in DualSPHysics, after Leimkuhler et al.), after the same
+// half-step predictor: u_{n+1} = u_n + dt a*, x_{n+1} = x_n + dt (u_n + u_{n+1})/2, and
+// rho_{n+1} = rho_n (2 - e)/(2 + e) with e = -(drho/dt)* dt / rho*. Time-reversible; no energy drift.
+template <class Real, int Dim>
+struct CorrectSymplectic {
+    FluidView<Real, Dim> f;
+    Real dt;
+    SPH_HD void operator()(int i) const {
+        for (int d = 0; d < Dim; ++d) {
+            const Real u = f.u0[d][i] + dt * f.a[d][i];
+            f.x[d][i] = f.x0[d][i] + Real(0.5) * dt * (f.u0[d][i] + u);
+            f.u[d][i] = u;
+        }
+        const Real e = -f.drho[i] * dt / f.rho[i];
+        f.rho[i] = f.rho0[i] * (Real(2) - e) / (Real(2) + e);
+    }
+};
+
 } // namespace sph

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <random>
+#include <string>
 #include "bodies/BodyMotion.H"
 #include "solver/Engine.H"
 
@@ -55,15 +56,18 @@ void momentum(const CaseState& s, double m[3]) {
     }
 }
 
-void checkMomentum(int dim, int perSide) {
-    const PhysicsParameters p = freeBlockParameters(dim);
+void checkMomentum(int dim, int perSide, const std::string& integrator = "rungeKutta2",
+                   const std::string& viscosity = "artificial") {
+    PhysicsParameters p = freeBlockParameters(dim);
+    p.integrator = integrator;
+    p.viscosity = viscosity;
+    p.densityDiffusion = "deltaSPH";
     CaseState s = freeBlock(dim, perSide, 7);
     double before[3], after[3];
     momentum(s, before);
     auto engine = makeHostEngine(8, p);
     engine->upload(s);
     TimeStepControl control;
-    double maxSpeedChange = 0;
     for (int n = 0; n < 20; ++n) engine->step(control, 1e9);
     engine->download(s);
     momentum(s, after);
@@ -71,7 +75,6 @@ void checkMomentum(int dim, int perSide) {
     for (std::size_t i = 0; i < s.fluidCount(); ++i)
         for (int d = 0; d < dim; ++d) scale += std::abs(s.velocity[d][i]);
     for (int d = 0; d < dim; ++d) {
-        maxSpeedChange = std::max(maxSpeedChange, std::abs(after[d] - before[d]));
         EXPECT_NEAR(after[d], before[d], 1e-12 * scale) << "component " << d;
     }
     // The forces did act: the velocities changed substantially.
@@ -85,6 +88,7 @@ void checkMomentum(int dim, int perSide) {
 
 TEST(Engine, FreeFluidBlockConservesMomentum2D) { checkMomentum(2, 30); }
 TEST(Engine, FreeFluidBlockConservesMomentum3D) { checkMomentum(3, 10); }
+TEST(Engine, FreeFluidBlockConservesMomentumSymplecticLaminar) { checkMomentum(2, 20, "symplectic", "laminar"); }
 
 TEST(Engine, ReproducibleRunToRun) {
     const PhysicsParameters p = freeBlockParameters(2);

@@ -82,7 +82,7 @@ TEST(EquationOfState, TaitPressureAndSoundSpeed) {
 }
 
 TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
-    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, true, true, false>>;
+    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, Viscosity::artificial, true, false>>;
     const double h = 0.013;
     const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0.05, 0.01 * h * h, 2 * 0.1 * h * 20, {{0, -1000 * 9.81 / 400}}};
     Pair::Particle a{{{0.1, 0.2}}, {{0.3, -0.1}}, 1003, 420, 20.3};
@@ -107,7 +107,7 @@ TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
 TEST(FluidPair, DensityDiffusionLeavesHydrostaticDensityAlone) {
     // Two particles one above the other with the hydrostatic density difference rho0 g dz / c0^2:
     // the corrected delta-SPH term vanishes (Fourtakas et al. 2019), the uncorrected one would not.
-    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, false, true, false>>;
+    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, Viscosity::none, true, false>>;
     const double h = 0.013, c0 = 20, g = 9.81, dz = 0.01;
     const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0, 0.01 * h * h, 2 * 0.1 * h * c0, {{0, -1000 * g / (c0 * c0)}}};
     Pair::Particle upper{{{0.0, dz}}, {{0, 0}}, 1000, 0, c0};
@@ -121,4 +121,27 @@ TEST(FluidPair, DensityDiffusionLeavesHydrostaticDensityAlone) {
     denser.rho += 1;
     pair.accumulate(upper, denser, r, dot(r, r), d, diffusion, acc);
     EXPECT_GT(diffusion, 1e-3);
+}
+
+TEST(FluidPair, LaminarViscosityOpposesRelativeMotionAndConservesMomentum) {
+    using Pair = FluidPair<double, 2, Scheme<WendlandC2<double, 2>, Viscosity::laminar, false, false>>;
+    const double h = 0.013, nu = 1e-3;
+    const Pair pair{WendlandC2<double, 2>(h), 0.1, h, 4 * nu, 0.01 * h * h, 0, {{0, 0}}};
+    // Equal pressure: only viscosity acts. a moves right relative to b, side by side.
+    Pair::Particle a{{{0.0, 0.01}}, {{0.2, 0}}, 1000, 0, 20};
+    Pair::Particle b{{{0.0, 0.0}}, {{-0.1, 0}}, 1000, 0, 20};
+    Vec<double, 2> rab = a.x - b.x, rba = b.x - a.x;
+    double d = 0, diffusion = 0;
+    Vec<double, 2> accA = Vec<double, 2>::zero(), accB = Vec<double, 2>::zero();
+    pair.accumulate(a, b, rab, dot(rab, rab), d, diffusion, accA);
+    pair.accumulate(b, a, rba, dot(rba, rba), d, diffusion, accB);
+    EXPECT_LT(accA[0], 0.0);   // a is slowed
+    EXPECT_GT(accB[0], 0.0);   // b is dragged along
+    EXPECT_EQ(accA[0], -accB[0]);
+    EXPECT_NEAR(accA[1], 0.0, 1e-15);
+    // Proportional to nu.
+    const Pair twice{WendlandC2<double, 2>(h), 0.1, h, 8 * nu, 0.01 * h * h, 0, {{0, 0}}};
+    Vec<double, 2> acc2 = Vec<double, 2>::zero();
+    twice.accumulate(a, b, rab, dot(rab, rab), d, diffusion, acc2);
+    EXPECT_NEAR(acc2[0], 2 * accA[0], 1e-12 * std::abs(accA[0]));
 }
