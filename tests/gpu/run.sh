@@ -19,10 +19,10 @@ nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=c
 nproc | sed 's/^/cpu cores: /' | tee -a "$log"
 
 say "GPU tests"
-"$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position" 
+timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
 
 say "application and bad-input tests on the cuda backend"
-SPH_TEST_BACKEND=cuda "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 
 bench() { "$bin/sphBenchmark" "$@" -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
 sr=tutorials/scottRussellWave2D
@@ -37,11 +37,8 @@ if [ "$mode" = quick ]; then
 fi
 
 say "benchmark: GPU, 1000 steps"
-bench -case $sr -dp $srDp -backend cuda -steps 1000
-bench -case $db -dp 0.0134,0.00669,0.00423,0.00266 -backend cuda -steps 1000
-say "benchmark: CPU on this machine, 1 core and all cores"
-bench -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 200
-bench -case $db -dp 0.0134 -backend cpu -threads 1,$(nproc) -steps 100
+timeout 150 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 200 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423,0.00266 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 say "full runs on the GPU"
 for precision in float double; do
@@ -52,7 +49,7 @@ for precision in float double; do
     sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
     "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
     start=$(date +%s%N)
-    "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+    timeout 120 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
     end=$(date +%s%N)
     echo "full run $name $precision dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
     grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
@@ -64,4 +61,12 @@ for name in scottRussellWave2D damBreak3D; do
   python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
 done
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
-tar czf "$OUT/fullRuns.tgz" -C /tmp full_scottRussellWave2D_float/2.15 full_damBreak3D_float/5 2>/dev/null
+
+say "run time against error (Scott Russell, GPU)"
+PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 200 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0233 0.0158 0.0117 0.0062 0.0045 0.0029" -scheme "seed deltaSPH" -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+
+say "benchmark: CPU on this machine, 1 core and all cores"
+timeout 100 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+say "done"
