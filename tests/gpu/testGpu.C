@@ -65,24 +65,27 @@ FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBy
 #define REQUIRE_GPU() \
     if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device"
 
+// Runs both backends and checks each field against its bound.
+void expectClose(const std::string& tutorial, double dp, int precisionBytes, double positionBound,
+                 double velocityBound, double densityBound) {
+    const FieldError e = cpuAgainstGpu(tutorial, dp, precisionBytes, 200);
+    EXPECT_LT(e.position, positionBound);
+    EXPECT_LT(e.velocity, velocityBound);
+    EXPECT_LT(e.density, densityBound);
+    std::printf("%s %s, 200 steps: position %.3g velocity %.3g density %.3g\n", tutorial.c_str(),
+                precisionBytes == 4 ? "float" : "double", e.position, e.velocity, e.density);
+}
+
 } // namespace
 
 TEST(GpuCompare, ScottRussellDouble) {
     REQUIRE_GPU();
-    const FieldError e = cpuAgainstGpu("scottRussellWave2D", 0.01, 8, 200);
-    EXPECT_LT(e.position, 1e-10);
-    EXPECT_LT(e.velocity, 1e-10);
-    EXPECT_LT(e.density, 1e-10);
-    std::printf("scottRussell double, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+    expectClose("scottRussellWave2D", 0.01, 8, 1e-10, 1e-10, 1e-10);
 }
 
 TEST(GpuCompare, DamBreakDouble) {
     REQUIRE_GPU();
-    const FieldError e = cpuAgainstGpu("damBreak3D", 0.03, 8, 200);
-    EXPECT_LT(e.position, 1e-10);
-    EXPECT_LT(e.velocity, 1e-10);
-    EXPECT_LT(e.density, 1e-10);
-    std::printf("damBreak double, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+    expectClose("damBreak3D", 0.03, 8, 1e-10, 1e-10, 1e-10);
 }
 
 // Float: the two backends round differently (fused multiply-adds on the device), and the differences
@@ -90,20 +93,12 @@ TEST(GpuCompare, DamBreakDouble) {
 // largest speed in velocity and 1e-5 in density.
 TEST(GpuCompare, ScottRussellFloat) {
     REQUIRE_GPU();
-    const FieldError e = cpuAgainstGpu("scottRussellWave2D", 0.01, 4, 200);
-    EXPECT_LT(e.position, 1e-5);
-    EXPECT_LT(e.velocity, 1e-2);
-    EXPECT_LT(e.density, 1e-5);
-    std::printf("scottRussell float, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+    expectClose("scottRussellWave2D", 0.01, 4, 1e-5, 1e-2, 1e-5);
 }
 
 TEST(GpuCompare, DamBreakFloat) {
     REQUIRE_GPU();
-    const FieldError e = cpuAgainstGpu("damBreak3D", 0.03, 4, 200);
-    EXPECT_LT(e.position, 1e-5);
-    EXPECT_LT(e.velocity, 1e-2);
-    EXPECT_LT(e.density, 1e-5);
-    std::printf("damBreak float, 200 steps: position %.3g velocity %.3g density %.3g\n", e.position, e.velocity, e.density);
+    expectClose("damBreak3D", 0.03, 4, 1e-5, 1e-2, 1e-5);
 }
 
 TEST(GpuEngine, RestartIsBitForBitOnTheDevice) {

@@ -1,4 +1,5 @@
 #include "TestSupport.H"
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <algorithm>
 #include <cstdlib>
@@ -109,6 +110,13 @@ RunResult runApp(const std::string& app, const std::string& args) {
     while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
+}
+
+void expectRejected(const RunResult& r, const std::vector<std::string>& mentions) {
+    EXPECT_NE(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("--> SPH FATAL ERROR"), std::string::npos) << r.output;
+    for (const std::string& m : mentions)
+        EXPECT_NE(r.output.find(m), std::string::npos) << "missing '" << m << "' in\n" << r.output;
 }
 
 std::string resultsDigest(const std::string& caseDir) {

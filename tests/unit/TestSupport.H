@@ -37,6 +37,10 @@ struct RunResult {
 // Runs an application from the build's bin directory with arguments (a shell-quoted string).
 RunResult runApp(const std::string& app, const std::string& args);
 
+// A rejected command: non-zero exit, the fatal-error prefix, and each of `mentions` in the output
+// (the file, line and keyword a message must name). GoogleTest expectations.
+void expectRejected(const RunResult& r, const std::vector<std::string>& mentions);
+
 // A digest of every regular file under the case's time directories, constant/ and the .pvd: used to
 // prove that a rejected command left every result untouched.
 std::string resultsDigest(const std::string& caseDir);

@@ -38,12 +38,6 @@ struct SolvedTank {
     }
 };
 
-void expectRejected(const RunResult& r, const std::vector<std::string>& mentions) {
-    EXPECT_NE(r.exitCode, 0) << r.output;
-    EXPECT_NE(r.output.find("--> SPH FATAL ERROR"), std::string::npos) << r.output;
-    for (const std::string& m : mentions) EXPECT_NE(r.output.find(m), std::string::npos) << "missing '" << m << "' in\n" << r.output;
-}
-
 } // namespace
 
 TEST(Applications, MakeCaseWritesVtkThatVtkReads) {
