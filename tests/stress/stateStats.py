@@ -20,9 +20,9 @@ def read(path):
     off = 80
     def take(n):
         nonlocal off
-        v = np.frombuffer(raw, dtype=real, count=n, offset=off).astype(np.float64)
+        v = np.frombuffer(raw, dtype=real, count=n, offset=off)
         off += v.nbytes
-        return v
+        return v.astype(np.float64)
     pos = np.stack([take(nf) for _ in range(dim)], axis=1)
     vel = np.stack([take(nf) for _ in range(dim)], axis=1)
     rho = take(nf)
