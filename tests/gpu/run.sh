@@ -63,8 +63,8 @@ done
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
 
 say "run time against error (Scott Russell, GPU)"
-PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 200 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0233 0.0158 0.0117 0.0062 0.0045 0.0029" -scheme "seed deltaSPH" -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 250 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme "seed deltaSPH wendlandC2 symplectic" -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
 
 say "benchmark: CPU on this machine, 1 core and all cores"
 timeout 100 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
