@@ -104,7 +104,17 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
 
     const Dictionary& c = dict.subDict("solitaryWaveCoeffs");
     c.checkKeys({"depth", "amplitude", "crest", "window", "crestWindow", "startTime", "surface", "heightOffset"});
-    s.wave.depth = c.positiveScalar("depth");
+    // depth case: the still water the simulation holds (constant/particleProperties: the lattice fills
+    // whole rows of dp, so it differs from the dictionary's depth by up to dp/2); a number: that depth
+    // over a bottom at height 0.
+    const std::vector<Token>& depth = c.tokens("depth");
+    if (depth.size() == 1 && depth[0].kind == Token::Word && depth[0].text == "case") {
+        s.wave.depth = p.stillWaterDepth;
+        s.stillWaterLevel = p.stillWaterLevel;
+    } else {
+        s.wave.depth = c.positiveScalar("depth");
+        s.stillWaterLevel = s.wave.depth;
+    }
     s.wave.gravity = p.gravityMagnitude();
     if (!(s.wave.gravity > 0)) dict.fail("solution", "a solitary wave needs gravity (constant/fluidProperties)");
     readAmplitude(c, s.wave);
@@ -117,7 +127,13 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
     s.startTime = c.scalar("startTime");
     s.surface = c.word("surface", {"particles", "elevation"});
-    s.heightOffset = c.scalar("heightOffset");
+    // A number [m], or halfSpacing: dp/2, from the surface particles' centres to the edge of their
+    // lattice cells (the free surface of the initial lattice).
+    const std::vector<Token>& offset = c.tokens("heightOffset");
+    if (offset.size() == 1 && offset[0].kind == Token::Word && offset[0].text == "halfSpacing")
+        s.heightOffset = 0.5 * p.dp;
+    else
+        s.heightOffset = c.scalar("heightOffset");
     return s;
 }
 
@@ -126,7 +142,7 @@ std::vector<ElevationSample> surfaceSamples(const std::string& caseDir, const Ti
     const std::string dir = surfaceOutputDir(caseDir) + "/" + time.name + "/";
     std::vector<ElevationSample> samples;
     auto add = [&](double x, double y) {
-        if (x >= s.window[0] && x <= s.window[1]) samples.push_back({x, y + s.heightOffset - s.wave.depth});
+        if (x >= s.window[0] && x <= s.window[1]) samples.push_back({x, y + s.heightOffset - s.stillWaterLevel});
     };
     if (s.surface == "particles") {
         for (const SurfacePoint& q : readSurfaceCsv(dir + "surface.csv", 2))

@@ -34,6 +34,7 @@ struct SurfaceErrorSettings {
     SolitaryWaveModel wave;
     std::string surface = "particles";    // particles | elevation
     double heightOffset = 0;
+    double stillWaterLevel = 0;           // height of the still water (elevations are measured from it)
     double window[2] = {0, 0};
     // crestWindow n: Eq. 15 only where |x - x_c| <= n / k, the body of the wave (sech^2(n) of the
     // amplitude at the edges); 0: the whole window.

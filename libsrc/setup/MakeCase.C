@@ -141,14 +141,17 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
         const Box box = readBox(f, dim);
         if (!domain.contains(box.lo, dim, 1e-12) || !domain.contains(box.hi, dim, 1e-12))
             f.fail("max", "fluid block '" + name + "' lies (partly) outside the domain");
+        // Whole rows of dp, as many as come nearest to the block's extent while keeping the outer
+        // particle centres at least dp/4 inside it (the filled extent is within 3/4 dp of the block).
+        int n[3] = {1, 1, 1};
+        for (int d = 0; d < dim; ++d) n[d] = static_cast<int>(std::floor((box.hi[d] - box.lo[d]) / p.dp + 0.25));
+        // Hydrostatic from the top of the filled lattice, which is the free surface.
         double top = -1e300;
         for (int corner = 0; corner < (1 << dim); ++corner) {
             double x[3] = {0, 0, 0};
-            for (int d = 0; d < dim; ++d) x[d] = (corner >> d) & 1 ? box.hi[d] : box.lo[d];
+            for (int d = 0; d < dim; ++d) x[d] = (corner >> d) & 1 ? box.lo[d] + n[d] * p.dp : box.lo[d];
             top = std::max(top, height(x));
         }
-        int n[3] = {1, 1, 1};
-        for (int d = 0; d < dim; ++d) n[d] = static_cast<int>(std::floor((box.hi[d] - box.lo[d]) / p.dp + 1e-9));
         for (int k = 0; k < n[2]; ++k)
             for (int j = 0; j < n[1]; ++j)
                 for (int i = 0; i < n[0]; ++i) {

@@ -29,7 +29,8 @@ static int sphError(int argc, char** argv) {
     std::cout << "sphError: " << caseDir << "\n  solution " << settings.solution << ", amplitude "
               << (settings.wave.fitAmplitude ? "fitted" : "given") << ", crest "
               << (settings.wave.crest == sph::SolitaryWaveModel::Crest::fit ? "fitted" : "given") << ", samples: "
-              << settings.surface << " in x = [" << settings.window[0] << ", " << settings.window[1] << "]"
+              << settings.surface << " + " << settings.heightOffset << " m in x = [" << settings.window[0] << ", "
+              << settings.window[1] << "]"
               << (settings.crestWindow > 0 ? ", error within " + std::to_string(settings.crestWindow) + "/k of the crest"
                                            : std::string())
               << "\n\n";
