@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [quick|full] — everything that needs the GPU, for one call of the device tool:
+# tests/gpu/run.sh [quick|medium|full] — everything that needs the GPU, for one call of the device tool:
 #   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
 #   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
 #   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
@@ -41,7 +41,9 @@ timeout 150 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -c
 timeout 200 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423,0.00266 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 say "full runs on the GPU"
-for precision in float double; do
+precisions="float double"
+[ "$mode" = medium ] && precisions=float
+for precision in $precisions; do
   for c in scottRussellWave2D:0.0062 damBreak3D:0.0134; do
     name=${c%%:*}; dp=${c##*:}
     run=/tmp/full_${name}_$precision
@@ -55,12 +57,13 @@ for precision in float double; do
     grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
   done
 done
+cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
+[ "$mode" = medium ] && { say "done (medium)"; exit 0; }
 for name in scottRussellWave2D damBreak3D; do
   last=$(ls -d /tmp/full_${name}_double/[0-9]* | sort -g | tail -1 | xargs basename)
   say "float against double, $name at $last"
   python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
 done
-cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
 
 say "run time against error (Scott Russell, GPU)"
 PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 250 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
