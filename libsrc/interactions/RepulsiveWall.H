@@ -44,14 +44,12 @@ struct RepulsiveWall {
     }
 
     // Adds the force per unit mass on a fluid particle at offset d from a boundary particle with normal n;
-    // u is the fluid velocity relative to the wall and depthEps = depthFactor(x). Returns true when the
-    // particle is behind the wall: within the boundary particle's footprint and more than half a
-    // boundary spacing on the far side of it (the wall-crossing guard).
-    SPH_HD SPH_INLINE bool accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n, const Vec<Real, Dim>& u,
+    // u is the fluid velocity relative to the wall and depthEps = depthFactor(x).
+    SPH_HD SPH_INLINE void accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n, const Vec<Real, Dim>& u,
                                       Real depthEps, Vec<Real, Dim>& acceleration) const {
         const Real psi = dot(d, n);
         Real q = mabs(psi) * invTwoH;
-        if (q >= Real(1)) return false;
+        if (q >= Real(1)) return;
         const Vec<Real, Dim> t = d - psi * n;   // tangential offset
         Real weight;
         if constexpr (Dim == 2) {
@@ -64,13 +62,12 @@ struct RepulsiveWall {
             const int b = (n2 >= n0 && n2 >= n1) ? 1 : 2;
             weight = tangentialWeight(t[a]) * tangentialWeight(t[b]);
         }
-        if (weight == Real(0)) return false;
+        if (weight == Real(0)) return;
         q = mmax(q, Real(qMin));
         const Real uPerp = dot(u, n);
         const Real approach = uPerp < Real(0) ? mmin(-uPerp * twentyOverC0, Real(1)) : Real(0);
         const Real R = A * (Real(1) - q) / msqrt(q);
         acceleration += (R * weight * (depthEps + approach)) * n;
-        return psi < Real(-0.5) * spacing;
     }
 };
 

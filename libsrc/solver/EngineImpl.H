@@ -54,17 +54,8 @@ public:
         }
     }
 
-    // Bytes held per fluid particle: 5 Dim + 5 reals and 5 ints (see the members).
-    static constexpr std::size_t bytesPerFluidParticle() { return (5 * Dim + 5) * sizeof(Real) + 5 * sizeof(int); }
-
-    std::vector<int> particlesBehindWalls() const override {
-        std::vector<int> flags, ids, found;
-        B::download(behindWall_, flags);
-        B::download(id_, ids);
-        for (std::size_t i = 0; i < flags.size(); ++i)
-            if (flags[i]) found.push_back(ids[i]);
-        return found;
-    }
+    // Bytes held per fluid particle: 5 Dim + 5 reals and 4 ints (see the members).
+    static constexpr std::size_t bytesPerFluidParticle() { return (5 * Dim + 5) * sizeof(Real) + 4 * sizeof(int); }
 
 private:
     void uploadState(const CaseState& s) {
@@ -80,7 +71,7 @@ private:
         B::upload(rho_, converted(s.density));
         for (Array<Real>* a : {&rho0_, &p_, &c_, &drho_}) a->resize(n_);
         B::upload(id_, s.fluidId);
-        for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
+        for (Array<int>* a : {&idSpare_, &cell_}) a->resize(n_);
         bodyHeight_ = s.bodyHeight;
         uploadSolids(s);
     }
@@ -179,7 +170,6 @@ public:
     std::size_t deviceBytes() const override {
         std::size_t bytes = rho_.bytes() + rho0_.bytes() + p_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
-                            behindWall_.bytes() +
                             solidCellStart_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x_[d].bytes() + u_[d].bytes() + x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
@@ -205,7 +195,6 @@ private:
         v.drho = drho_.data();
         v.id = id_.data();
         v.cell = cell_.data();
-        v.behindWall = behindWall_.data();
         return v;
     }
 
@@ -325,7 +314,7 @@ private:
     int n_ = 0;
     Array<Real> x_[Dim], u_[Dim], x0_[Dim], u0_[Dim], a_[Dim];
     Array<Real> rho_, rho0_, p_, c_, drho_;
-    Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
+    Array<int> id_, idSpare_, cell_, order_, cellStart_;
     std::vector<double> bodyHeight_;
     struct { double time; double previousDeltaT; std::vector<double> bodyHeight; } last_{};
 
