@@ -42,8 +42,8 @@ namespace {
 
 template <int Dim>
 std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
-    const double support2 = 4 * p.h * p.h;
-    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::covering(p.domainMin, p.domainMax, 2 * p.h * (1 + 1e-6));
+    const double support2 = p.supportRadius() * p.supportRadius();
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::covering(p.domainMin, p.domainMax, p.supportRadius() * (1 + 1e-6));
     std::size_t total = 0;
     for (int set = 0; set < 2; ++set) {  // 0: fluid neighbours, 1: boundary neighbours (reference positions)
         const std::vector<double>* x = set == 0 ? s.position : s.solidPosition;

@@ -4,7 +4,6 @@
 #pragma once
 #include <memory>
 #include <string>
-#include <vector>
 #include "caseio/CaseState.H"
 #include "solver/Parameters.H"
 
@@ -15,12 +14,6 @@ struct StepReport {
     double maxSignal = 0;        // max (c + |u|) over fluid particles, start of step
     double maxAcceleration = 0;  // max |a|, start of step
     int guard = 0;               // worst GuardCheck code after the step (0: every particle good)
-};
-
-// What a failed guard found, for the diagnostic: up to a few offending particles.
-struct GuardReport {
-    std::string what;
-    std::vector<std::string> particles;  // "id 123 at (x, y): rho = ..." lines
 };
 
 class Engine {

@@ -38,7 +38,7 @@ public:
             wall_.up[d] = Real(up_[d]);
         }
         // Cells a hair wider than 2h, so rounding in the cell index never hides a pair inside the support.
-        cellSize_ = 2.0 * p.h * (1.0 + 1e-6);
+        cellSize_ = p.supportRadius() * (1.0 + 1e-6);
         grid_ = CellGrid<Real, Dim>::covering(p.domainMin, p.domainMax, cellSize_);
     }
 
@@ -223,7 +223,7 @@ private:
             }
         }
         B::forEach(n_, EvaluateRates<Real, Dim, S>{
-                           view(), grid_, cellStart_.data(), s, pair_, wall_, Real(4 * params_.h * params_.h), gravity_});
+                           view(), grid_, cellStart_.data(), s, pair_, wall_, Real(params_.supportRadius() * params_.supportRadius()), gravity_});
     }
 
     // Walls and each body become a group sorted by the group's own grid: walls on the domain grid, a body
