@@ -63,7 +63,7 @@ void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
 void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/sphSchemes");
     dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "laminarCoeffs", "densityDiffusion", "deltaSPHCoeffs",
-                    "boundary", "repulsiveCoeffs", "integrator"});
+                    "boundary", "repulsiveCoeffs", "integrator", "neighbourSearch"});
     p.kernel = dict.word("kernel", {"cubicSpline", "wendlandC2"});
     p.viscosity = dict.word("viscosity", {"artificial", "laminar", "none"});
     if (p.viscosity == "laminar") {
@@ -97,6 +97,13 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
         p.repulsionCoefficient = coeffs.positiveScalar("coefficient");
     }
     p.integrator = dict.word("integrator", {"rungeKutta2", "symplectic"});
+    if (dict.found("neighbourSearch")) {
+        const Dictionary& search = dict.subDict("neighbourSearch");
+        search.checkKeys({"cellsPerSupport"});
+        const long cells = search.integer("cellsPerSupport");
+        if (cells != 1 && cells != 2) search.fail("cellsPerSupport", "expected 1 or 2, got " + std::to_string(cells));
+        p.cellsPerSupport = static_cast<int>(cells);
+    }
 }
 
 void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {

@@ -1,7 +1,9 @@
-// The cell list ("bookkeeping" of the seed, section 2.5): a regular grid of cells at least 2h wide over
-// a box, particles sorted by cell, and cellStart[c] .. cellStart[c+1] the sorted range of cell c.
-// x is the fastest cell index, so the three cells of a row (cx-1 .. cx+1) form one contiguous range:
-// a neighbour query visits 3 ranges in 2D and 9 in 3D instead of 9 and 27 cells.
+// The cell list ("bookkeeping" of the seed, section 2.5): a regular grid of cells over a box, particles
+// sorted by cell, and cellStart[c] .. cellStart[c+1] the sorted range of cell c. A cell is the kernel
+// support 2h divided by `reach` (1 or 2), so the neighbours of a particle lie within `reach` cells of
+// its own. x is the fastest cell index, so the 2 reach + 1 cells of a row form one contiguous range: a
+// neighbour query visits 2 reach + 1 ranges in 2D and (2 reach + 1)^2 in 3D. Half-support cells
+// (reach 2) scan (5/6)^Dim of the volume that support-wide cells do (0.58 in 3D), in more ranges.
 #pragma once
 #include "core/Math.H"
 #include "core/Vec.H"
@@ -13,6 +15,15 @@ struct CellGrid {
     Real origin[Dim];
     Real invCellSize;
     int n[Dim];
+    int reach = 1;
+
+    // Cells of support / cellsPerSupport (a hair wider, so rounding in the cell index never hides a pair
+    // inside the support) covering [lo, hi].
+    static CellGrid forSupport(const double* lo, const double* hi, double support, int cellsPerSupport) {
+        CellGrid g = covering(lo, hi, support * (1.0 + 1e-6) / cellsPerSupport);
+        g.reach = cellsPerSupport;
+        return g;
+    }
 
     // Cubic cells of exactly cellSize from lo, enough of them to cover hi.
     static CellGrid covering(const double* lo, const double* hi, double cellSize) {
@@ -60,13 +71,13 @@ struct CellGrid {
     // (which may lie outside the grid: rows and columns outside are skipped).
     template <class Visit>
     SPH_HD SPH_INLINE void forNeighbourRanges(const int* c, const int* cellStart, Visit&& visit) const {
-        const int xLo = c[0] - 1 < 0 ? 0 : c[0] - 1;
-        const int xHi = c[0] + 1 >= n[0] ? n[0] - 1 : c[0] + 1;
+        const int xLo = c[0] - reach < 0 ? 0 : c[0] - reach;
+        const int xHi = c[0] + reach >= n[0] ? n[0] - 1 : c[0] + reach;
         if (xLo > xHi) return;
-        const int zLo = Dim == 3 ? c[Dim - 1] - 1 : 0, zHi = Dim == 3 ? c[Dim - 1] + 1 : 0;
+        const int zLo = Dim == 3 ? c[Dim - 1] - reach : 0, zHi = Dim == 3 ? c[Dim - 1] + reach : 0;
         for (int z = zLo; z <= zHi; ++z) {
             if (Dim == 3 && (z < 0 || z >= n[Dim - 1])) continue;
-            for (int y = c[1] - 1; y <= c[1] + 1; ++y) {
+            for (int y = c[1] - reach; y <= c[1] + reach; ++y) {
                 if (y < 0 || y >= n[1]) continue;
                 int row[Dim];
                 row[1] = y;

@@ -23,6 +23,7 @@ struct RepulsiveWall {
     Real invTwoH;
     Real spacing;
     Real piOverSpacing;
+    Real invSpacing;
     Real stillWaterLevel;
     Real invDepth;       // 1 / h0
     Real twentyOverC0;   // 20 / c0
@@ -44,12 +45,14 @@ struct RepulsiveWall {
     }
 
     // Adds the force per unit mass on a fluid particle at offset d from a boundary particle with normal n;
-    // u is the fluid velocity relative to the wall and depthEps = depthFactor(x).
-    SPH_HD SPH_INLINE void accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n, const Vec<Real, Dim>& u,
+    // u is the fluid velocity relative to the wall and depthEps = depthFactor(x). Returns true when the
+    // particle is behind the wall: within the boundary particle's footprint and more than half a
+    // boundary spacing on the far side of it (the wall-crossing guard).
+    SPH_HD SPH_INLINE bool accumulate(const Vec<Real, Dim>& d, const Vec<Real, Dim>& n, const Vec<Real, Dim>& u,
                                       Real depthEps, Vec<Real, Dim>& acceleration) const {
         const Real psi = dot(d, n);
         Real q = mabs(psi) * invTwoH;
-        if (q >= Real(1)) return;
+        if (q >= Real(1)) return false;
         const Vec<Real, Dim> t = d - psi * n;   // tangential offset
         Real weight;
         if constexpr (Dim == 2) {
@@ -62,12 +65,18 @@ struct RepulsiveWall {
             const int b = (n2 >= n0 && n2 >= n1) ? 1 : 2;
             weight = tangentialWeight(t[a]) * tangentialWeight(t[b]);
         }
-        if (weight == Real(0)) return;
+        if (weight == Real(0)) return false;
         q = mmax(q, Real(qMin));
         const Real uPerp = dot(u, n);
         const Real approach = uPerp < Real(0) ? mmin(-uPerp * twentyOverC0, Real(1)) : Real(0);
+        // Within one boundary spacing of the wall (or behind it) the strength ramps up to full whatever
+        // the depth: eps(z) balances the hydrostatic load, not the dynamic pressure a moving body or an
+        // impact puts on the first fluid layer, which otherwise squeezes particles through the wall.
+        const Real closeness = psi > Real(0) ? Real(1) - psi * invSpacing : Real(1);
+        const Real strength = mmax(depthEps + approach, closeness);
         const Real R = A * (Real(1) - q) / msqrt(q);
-        acceleration += (R * weight * (depthEps + approach)) * n;
+        acceleration += (R * weight * strength) * n;
+        return psi < Real(-0.5) * spacing;
     }
 };
 

@@ -43,7 +43,7 @@ namespace {
 template <int Dim>
 std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
     const double support2 = p.supportRadius() * p.supportRadius();
-    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::covering(p.domainMin, p.domainMax, p.supportRadius() * (1 + 1e-6));
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(p.domainMin, p.domainMax, p.supportRadius(), 1);
     std::size_t total = 0;
     for (int set = 0; set < 2; ++set) {  // 0: fluid neighbours, 1: boundary neighbours (reference positions)
         const std::vector<double>* x = set == 0 ? s.position : s.solidPosition;
@@ -96,8 +96,8 @@ int runBenchmark(const BenchmarkOptions& o) {
     const std::string device = cudaDeviceCount() > 0 ? cudaDeviceName() : "none";
     std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
               << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
-    const char* head = "%-8s %2s %9s %9s %-6s %-5s %3s %8s %9s %11s %9s %10s %8s\n";
-    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "thr", "wall_s", "ms/step", "ptcl-step/s",
+    const char* head = "%-8s %2s %9s %9s %-6s %-5s %3s %3s %8s %9s %11s %9s %10s %8s\n";
+    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "thr", "cps", "wall_s", "ms/step", "ptcl-step/s",
                 "ms/step/M", "pairs/s", "B/ptcl");
     std::ofstream csv;
     if (!o.csv.empty()) {
@@ -105,7 +105,7 @@ int runBenchmark(const BenchmarkOptions& o) {
         csv.open(o.csv, std::ios::app);
         if (!csv) throw FatalError("cannot write " + o.csv);
         if (fresh)
-            csv << "case,dimension,dp,fluid,total,precision,backend,threads,steps,wall_s,ms_per_step,particle_steps_per_s,"
+            csv << "case,dimension,dp,fluid,total,precision,backend,threads,cells_per_support,steps,wall_s,ms_per_step,particle_steps_per_s,"
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
@@ -113,10 +113,15 @@ int runBenchmark(const BenchmarkOptions& o) {
         MadeCase made = makeCase(caseDir, dp);
         PhysicsParameters p = made.parameters;
         readSchemes(caseDir, p);
+        const std::vector<int> cellChoices = o.cellsPerSupport.empty() ? std::vector<int>{p.cellsPerSupport} : o.cellsPerSupport;
+        for (int cells : cellChoices)
+            if (cells != 1 && cells != 2) throw FatalError("-cellsPerSupport: expected 1 or 2, got " + std::to_string(cells));
         const std::size_t interactions = countInteractions(made.state, p);
         for (const std::string& backendName : backends)
             for (const std::string& precision : o.precisions)
-                for (int t : backendName == "cpu" ? threads : std::vector<int>{0}) {
+                for (int cells : cellChoices)
+                    for (int t : backendName == "cpu" ? threads : std::vector<int>{0}) {
+                    p.cellsPerSupport = cells;
                     if (t > 0) omp_set_num_threads(t);
                     const Backend backend = backendName == "cuda" ? Backend::cuda : Backend::cpu;
                     auto engine = makeEngine(backend, precision == "float" ? 4 : 8, p);
@@ -132,13 +137,13 @@ int runBenchmark(const BenchmarkOptions& o) {
                     const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
                     const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step
                     const double bytes = double(engine->deviceBytes()) / total;
-                    std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
-                                p.dimension, nf, total, precision.c_str(), backendName.c_str(), t, wall, msStep, pps,
+                    std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+                                p.dimension, nf, total, precision.c_str(), backendName.c_str(), t, cells, wall, msStep, pps,
                                 msStep / (total / 1e6), pairsPerSecond, bytes);
                     std::fflush(stdout);
                     if (csv)
                         csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << precision
-                            << "," << backendName << "," << t << "," << o.steps << "," << wall << "," << msStep << ","
+                            << "," << backendName << "," << t << "," << cells << "," << o.steps << "," << wall << "," << msStep << ","
                             << pps << "," << msStep / (total / 1e6) << "," << interactions << "," << pairsPerSecond
                             << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
                 }

@@ -13,6 +13,7 @@ struct BenchmarkOptions {
     std::vector<std::string> precisions = {"float", "double"};
     std::vector<std::string> backends;      // empty: cpu, plus cuda when present
     std::vector<int> threads;               // empty: all cores
+    std::vector<int> cellsPerSupport;       // empty: the case's sphSchemes
     int steps = 200;
     std::string csv;
 };

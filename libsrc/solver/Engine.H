@@ -25,6 +25,8 @@ public:
     virtual void download(CaseState& state) const = 0;
     // After a step whose guard failed: returns to the state before it (the last good one).
     virtual void restorePreviousStep() = 0;
+    // Ids of the fluid particles the last rates evaluation found behind a wall.
+    virtual std::vector<int> particlesBehindWalls() const = 0;
     // One RK2 step: rates at the start, dt from `control` (not beyond untilWrite), midpoint, final.
     virtual StepReport step(const TimeStepControl& control, double untilWrite) = 0;
     virtual double time() const = 0;

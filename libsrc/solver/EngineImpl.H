@@ -31,15 +31,13 @@ public:
         const double g = p.gravityMagnitude();
         for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -p.gravity[d] / g : 0.0;
         wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionCoefficient * c0 * c0 / p.h), Real(0.5 / p.h),
-                                         Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing),
+                                         Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing), Real(1.0 / p.solidSpacing),
                                          Real(p.stillWaterLevel), Real(1.0 / p.stillWaterDepth), Real(20.0 / c0), {}};
         for (int d = 0; d < Dim; ++d) {
             gravity_[d] = Real(p.gravity[d]);
             wall_.up[d] = Real(up_[d]);
         }
-        // Cells a hair wider than 2h, so rounding in the cell index never hides a pair inside the support.
-        cellSize_ = p.supportRadius() * (1.0 + 1e-6);
-        grid_ = CellGrid<Real, Dim>::covering(p.domainMin, p.domainMax, cellSize_);
+        grid_ = CellGrid<Real, Dim>::forSupport(p.domainMin, p.domainMax, p.supportRadius(), p.cellsPerSupport);
     }
 
     void upload(const CaseState& s) override {
@@ -54,8 +52,17 @@ public:
         }
     }
 
-    // Bytes held per fluid particle: 5 Dim + 5 reals and 4 ints (see the members).
-    static constexpr std::size_t bytesPerFluidParticle() { return (5 * Dim + 5) * sizeof(Real) + 4 * sizeof(int); }
+    // Bytes held per fluid particle: 5 Dim + 5 reals and 5 ints (see the members).
+    static constexpr std::size_t bytesPerFluidParticle() { return (5 * Dim + 5) * sizeof(Real) + 5 * sizeof(int); }
+
+    std::vector<int> particlesBehindWalls() const override {
+        std::vector<int> flags, ids, found;
+        B::download(behindWall_, flags);
+        B::download(id_, ids);
+        for (std::size_t i = 0; i < flags.size(); ++i)
+            if (flags[i]) found.push_back(ids[i]);
+        return found;
+    }
 
 private:
     void uploadState(const CaseState& s) {
@@ -71,7 +78,7 @@ private:
         B::upload(rho_, converted(s.density));
         for (Array<Real>* a : {&rho0_, &p_, &c_, &drho_}) a->resize(n_);
         B::upload(id_, s.fluidId);
-        for (Array<int>* a : {&idSpare_, &cell_}) a->resize(n_);
+        for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
         bodyHeight_ = s.bodyHeight;
         uploadSolids(s);
     }
@@ -170,6 +177,7 @@ public:
     std::size_t deviceBytes() const override {
         std::size_t bytes = rho_.bytes() + rho0_.bytes() + p_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
+                            behindWall_.bytes() +
                             solidCellStart_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x_[d].bytes() + u_[d].bytes() + x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
@@ -195,6 +203,7 @@ private:
         v.drho = drho_.data();
         v.id = id_.data();
         v.cell = cell_.data();
+        v.behindWall = behindWall_.data();
         return v;
     }
 
@@ -242,8 +251,11 @@ private:
             std::vector<int> members;
             for (std::size_t k = 0; k < s.solidCount(); ++k)
                 if (s.solidBody[k] == group - 1) members.push_back(static_cast<int>(k));
-            CellGrid<Real, Dim> grid = grid_;
-            if (group > 0) grid = boundingGrid(s, members);
+            // Support-wide cells whatever the fluid grid's: the wall loop is short, and the fixed walls'
+            // cellStart spans the whole domain, so finer cells would cost memory for little gain.
+            const CellGrid<Real, Dim> grid =
+                group > 0 ? boundingGrid(s, members)
+                          : CellGrid<Real, Dim>::forSupport(params_.domainMin, params_.domainMax, params_.supportRadius(), 1);
             // Counting sort of this group's members by cell, on the host (once per run).
             const int cells = grid.cellCount();
             std::vector<int> key(members.size());
@@ -288,7 +300,7 @@ private:
                 lo[d] = std::min(lo[d], s.solidPosition[d][k]);
                 hi[d] = std::max(hi[d], s.solidPosition[d][k]);
             }
-        return CellGrid<Real, Dim>::covering(lo, hi, cellSize_);
+        return CellGrid<Real, Dim>::forSupport(lo, hi, params_.supportRadius(), 1);
     }
 
     static std::vector<Real> converted(const std::vector<double>& v) { return std::vector<Real>(v.begin(), v.end()); }
@@ -304,7 +316,6 @@ private:
     FluidPair<Real, Dim, S> pair_{};
     RepulsiveWall<Real, Dim> wall_{};
     Vec<Real, Dim> gravity_{};
-    double cellSize_ = 0;
     bool symplectic_ = params_.integrator == "symplectic";
     CellGrid<Real, Dim> grid_{};
     double up_[3] = {0, 0, 0};
@@ -314,7 +325,7 @@ private:
     int n_ = 0;
     Array<Real> x_[Dim], u_[Dim], x0_[Dim], u0_[Dim], a_[Dim];
     Array<Real> rho_, rho0_, p_, c_, drho_;
-    Array<int> id_, idSpare_, cell_, order_, cellStart_;
+    Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
     std::vector<double> bodyHeight_;
     struct { double time; double previousDeltaT; std::vector<double> bodyHeight; } last_{};
 

@@ -28,6 +28,7 @@ struct PhysicsParameters {
     double stillWaterDepth = 1;          // h0: initial depth of the fluid
     std::vector<BodyMotion> bodies;
     double densityBand = 0.5;            // guard: density must stay within rho0 (1 +- band)
+    int cellsPerSupport = 2;             // neighbour-grid cells across the support 2h (1 or 2; NOTES: 2 is faster)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }

@@ -1,6 +1,7 @@
 #include "solver/Run.H"
 #include <omp.h>
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -68,7 +69,7 @@ void writeTime(const std::string& caseDir, const CaseState& state, const Physics
 }
 
 // Names the violated guard and the first offending particles (id, position, field and value).
-std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double band) {
+std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double band, const std::vector<int>& behind) {
     std::ostringstream o;
     int shown = 0, count = 0;
     for (std::size_t i = 0; i < s.fluidCount(); ++i) {
@@ -81,6 +82,7 @@ std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double
         }
         if (!finite) problem = "non-finite value";
         else if (!inside) problem = "left the domain";
+        else if (std::find(behind.begin(), behind.end(), s.fluidId[i]) != behind.end()) problem = "crossed a wall";
         else if (std::abs(s.density[i] / p.rho0 - 1) > band)
             problem = "density outside rho0 (1 +- " + std::to_string(band) + ")";
         if (problem.empty()) continue;
@@ -206,7 +208,7 @@ int runSolve(const SolveOptions& o) {
                                 std::to_string(control.timeStep.minDeltaTFraction) + " x the first deltaT " +
                                 std::to_string(firstDeltaT) + " (max|a| = " + std::to_string(last.maxAcceleration) +
                                 ", max(c+|u|) = " + std::to_string(last.maxSignal) + ")"
-                          : diagnoseGuard(state, params, control.densityBand);
+                          : diagnoseGuard(state, params, control.densityBand, engine->particlesBehindWalls());
             engine->restorePreviousStep();
             engine->download(state);
             writeTime(caseDir, state, params);

@@ -27,6 +27,7 @@ struct FluidView {
     Real* drho;
     int* id;
     int* cell;
+    int* behindWall;   // set by EvaluateRates: the particle is behind a wall (guard)
 };
 
 // Solid particles of one group (the fixed walls, or one moving body in its own frame), sorted by the
@@ -122,8 +123,12 @@ struct EvaluateRates {
         });
 
         const int groups = S::bodies ? s.groups : 1;
-        const Real depthEps = wall.depthFactor(pi.x);
+        // Fixed walls hold back the hydrostatic pressure, so their strength follows the depth (eps(z));
+        // a moving body drives the fluid and must not sink through the surface layer: full strength.
+        const Real wallEps = wall.depthFactor(pi.x);
+        bool behind = false;
         for (int g = 0; g < groups; ++g) {
+            const Real depthEps = g == 0 ? wallEps : Real(1);
             const SolidGroupView<Real, Dim>& group = s.group[g];
             const Vec<Real, Dim> xg = pi.x - group.displacement;
             const Vec<Real, Dim> ug = pi.u - group.velocity;
@@ -131,12 +136,13 @@ struct EvaluateRates {
             group.grid.coords(xg, cg);
             group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
                 for (int k = begin; k < end; ++k)
-                    wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), ug, depthEps,
-                                    acceleration);
+                    behind |= wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), ug, depthEps,
+                                              acceleration);
             });
         }
 
         acceleration += gravity;
+        f.behindWall[i] = behind;
         store<Real, Dim>(f.a, i, acceleration);
         f.drho[i] = pi.rho * densitySum + diffusionSum;
     }
@@ -153,9 +159,10 @@ struct SignalAndAcceleration {
     }
 };
 
-// Guards after each step, cheap enough for every step (one pass over x, u, rho): 3 = a non-finite
-// value, 2 = a particle outside the domain, 1 = density outside [rho0 (1 - band), rho0 (1 + band)].
-// The max over particles is the worst violation (0: all good).
+// Guards after each step, cheap enough for every step (one pass over x, u, rho and the wall flag):
+// 4 = a non-finite value, 3 = a particle outside the domain, 2 = a particle behind a wall (flagged by
+// the midpoint rates), 1 = density outside [rho0 (1 - band), rho0 (1 + band)]. The max over particles
+// is the worst violation (0: all good).
 template <class Real, int Dim>
 struct GuardCheck {
     FluidView<Real, Dim> f;
@@ -170,8 +177,9 @@ struct GuardCheck {
             finite = finite && x == x && u == u && mabs(u) < Real(1e30);
             inside = inside && x >= lo[d] && x <= hi[d];
         }
-        if (!finite) return Real(3);
-        if (!inside) return Real(2);
+        if (!finite) return Real(4);
+        if (!inside) return Real(3);
+        if (f.behindWall[i]) return Real(2);
         return rho < rhoMin || rho > rhoMax ? Real(1) : Real(0);
     }
     SPH_HD void operator()(int i, Real& worst, Real& unused) const {

@@ -160,3 +160,38 @@ TEST(TimeStep, CflLimitsGrowthAndWriteLanding) {
     EXPECT_DOUBLE_EQ(c.choose(h, 20, 0, 0, 1e-4), 1e-4);               // lands on the write time
     EXPECT_DOUBLE_EQ(c.choose(h, 20, 0, 0, 1.5 * 0.2 * h / 20), 0.75 * 0.2 * h / 20);  // two even steps
 }
+
+TEST(Engine, GuardFlagsAParticleBehindAWall) {
+    // A row of wall particles along y = 0 (normals +y, into the fluid above) and two fluid particles:
+    // one above the wall, one 0.6 spacings below it (it has crossed). The guard names only the latter.
+    PhysicsParameters p = freeBlockParameters(2);
+    CaseState s;
+    s.dimension = 2;
+    const double ys[2] = {0.006, -0.006};
+    for (int i = 0; i < 2; ++i) {
+        s.position[0].push_back(0.0);
+        s.position[1].push_back(ys[i]);
+        s.velocity[0].push_back(0.0);
+        s.velocity[1].push_back(0.0);
+        s.density.push_back(1000);
+        s.fluidId.push_back(i);
+    }
+    for (int k = -5; k <= 5; ++k) {
+        s.solidPosition[0].push_back(k * p.solidSpacing);
+        s.solidPosition[1].push_back(0.0);
+        s.solidNormal[0].push_back(0.0);
+        s.solidNormal[1].push_back(1.0);
+        s.solidBody.push_back(-1);
+        s.solidId.push_back(10 + k);
+    }
+    auto engine = makeHostEngine(8, p);
+    engine->upload(s);
+    const StepReport r = engine->step(TimeStepControl(), 1e9);
+    EXPECT_EQ(r.guard, 2);
+    EXPECT_EQ(engine->particlesBehindWalls(), std::vector<int>{1});
+    // Without the crossed particle every guard passes.
+    for (auto* v : {&s.position[0], &s.position[1], &s.velocity[0], &s.velocity[1], &s.density}) v->pop_back();
+    s.fluidId.pop_back();
+    engine->upload(s);
+    EXPECT_EQ(engine->step(TimeStepControl(), 1e9).guard, 0);
+}

@@ -11,7 +11,7 @@
 using namespace sph;
 
 template <int Dim>
-void checkAgainstBruteForce(int n, unsigned seed) {
+void checkAgainstBruteForce(int n, unsigned seed, int cellsPerSupport) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> uniform(-0.1, 1.1);  // some particles outside [0, 1]
     const double h = 0.04, support = 2 * h;
@@ -22,7 +22,7 @@ void checkAgainstBruteForce(int n, unsigned seed) {
     for (int i = 0; i < 10; ++i)
         for (int d = 0; d < Dim; ++d) x[i][d] = support * (i % 5);
     const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
-    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::covering(lo, hi, support);
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(lo, hi, support, cellsPerSupport);
     std::vector<int> cell(n);
     for (int i = 0; i < n; ++i) cell[i] = grid.clampedIndex(x[i]);
     HostBackend::Array<int> order, cellStart;
@@ -69,8 +69,10 @@ void checkAgainstBruteForce(int n, unsigned seed) {
     EXPECT_GT(expected.size(), std::size_t(n));  // the test is not vacuous
 }
 
-TEST(NeighbourGrid, EqualsBruteForce2D) { checkAgainstBruteForce<2>(3000, 1); }
-TEST(NeighbourGrid, EqualsBruteForce3D) { checkAgainstBruteForce<3>(4000, 2); }
+TEST(NeighbourGrid, EqualsBruteForce2D) { checkAgainstBruteForce<2>(3000, 1, 1); }
+TEST(NeighbourGrid, EqualsBruteForce3D) { checkAgainstBruteForce<3>(4000, 2, 1); }
+TEST(NeighbourGrid, HalfSupportCellsEqualBruteForce2D) { checkAgainstBruteForce<2>(3000, 3, 2); }
+TEST(NeighbourGrid, HalfSupportCellsEqualBruteForce3D) { checkAgainstBruteForce<3>(4000, 4, 2); }
 
 TEST(NeighbourGrid, RowsAreContiguousRanges) {
     const double lo[3] = {0, 0, 0}, hi[3] = {1, 0.5, 0.25};
@@ -88,4 +90,14 @@ TEST(NeighbourGrid, RowsAreContiguousRanges) {
     std::vector<int> start(grid.cellCount() + 1, 0);
     grid.forNeighbourRanges(corner, start.data(), [&](int, int) { ++ranges; });
     EXPECT_EQ(ranges, 4);
+    // Half-support cells: an interior cell visits 5 x 5 rows of 5 cells each.
+    const CellGrid<double, 3> fine = CellGrid<double, 3>::forSupport(lo, hi, 0.1, 2);
+    EXPECT_EQ(fine.n[0], 20);
+    std::vector<int> fineStart(fine.cellCount() + 1);
+    for (std::size_t k = 0; k < fineStart.size(); ++k) fineStart[k] = static_cast<int>(k);  // one per cell
+    int interior[3] = {10, 5, 2}, cells = 0;
+    ranges = 0;
+    fine.forNeighbourRanges(interior, fineStart.data(), [&](int begin, int end) { ++ranges; cells += end - begin; });
+    EXPECT_EQ(ranges, 25);
+    EXPECT_EQ(cells, 125);
 }
