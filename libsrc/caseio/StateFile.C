@@ -10,7 +10,9 @@ namespace sph {
 namespace {
 
 constexpr char magic[8] = {'S', 'P', 'H', 'S', 'T', 'A', 'T', 'E'};
-constexpr std::uint32_t formatVersion = 1;
+// Version 2: positions are always double (a float run's positions carry their rounding remainders,
+// integrators/RungeKutta2.H); velocity and density in the run's precision.
+constexpr std::uint32_t formatVersion = 2;
 
 struct Header {
     char magic[8];
@@ -73,7 +75,7 @@ public:
 void writeStateFile(const std::string& path, const CaseState& s) {
     const int dim = s.dimension, prec = s.precisionBytes;
     Payload p;
-    for (int d = 0; d < dim; ++d) p.putReal(s.position[d], prec);
+    for (int d = 0; d < dim; ++d) p.put(s.position[d]);
     for (int d = 0; d < dim; ++d) p.putReal(s.velocity[d], prec);
     p.putReal(s.density, prec);
     p.put(s.fluidId);
@@ -118,7 +120,7 @@ CaseState readStateFile(const std::string& path) {
         throw FatalError(where(path, 0) + "corrupt particle file header (dimension " + std::to_string(h.dimension) +
                          ", precision " + std::to_string(h.precisionBytes) + " bytes)");
     const std::uint64_t dim = h.dimension, prec = h.precisionBytes;
-    const std::uint64_t expected = h.fluid * (2 * dim * prec + prec + 4) + h.solid * (2 * dim * 8 + 8) + h.bodies * 8;
+    const std::uint64_t expected = h.fluid * (dim * 8 + dim * prec + prec + 4) + h.solid * (2 * dim * 8 + 8) + h.bodies * 8;
     if (h.payloadBytes != expected)
         throw FatalError(where(path, 0) + "corrupt particle file header (payload size does not match the counts)");
     std::vector<char> bytes(h.payloadBytes);
@@ -135,7 +137,7 @@ CaseState readStateFile(const std::string& path) {
     s.previousDeltaT = h.previousDeltaT;
     s.step = h.step;
     Reader r(bytes, path);
-    for (std::uint64_t d = 0; d < dim; ++d) s.position[d] = r.getReal(h.fluid, prec);
+    for (std::uint64_t d = 0; d < dim; ++d) s.position[d] = r.getReal(h.fluid, 8);
     for (std::uint64_t d = 0; d < dim; ++d) s.velocity[d] = r.getReal(h.fluid, prec);
     s.density = r.getReal(h.fluid, prec);
     s.fluidId = r.get<int>(h.fluid);

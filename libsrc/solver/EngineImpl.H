@@ -52,8 +52,11 @@ public:
         }
     }
 
-    // Bytes held per fluid particle: 5 Dim + 5 reals and 5 ints (see the members).
-    static constexpr std::size_t bytesPerFluidParticle() { return (5 * Dim + 5) * sizeof(Real) + 5 * sizeof(int); }
+    // Bytes held per fluid particle: 5 Dim + 5 reals (7 Dim + 5 in float: the position remainders) and
+    // 5 ints (see the members).
+    static constexpr std::size_t bytesPerFluidParticle() {
+        return ((FluidView<Real, Dim>::compensated ? 7 : 5) * Dim + 5) * sizeof(Real) + 5 * sizeof(int);
+    }
 
     std::vector<int> particlesBehindWalls() const override {
         std::vector<int> flags, ids, found;
@@ -74,6 +77,12 @@ private:
             B::upload(x_[d], converted(s.position[d]));
             B::upload(u_[d], converted(s.velocity[d]));
             for (Array<Real>* a : {&x0_[d], &u0_[d], &a_[d]}) a->resize(n_);
+            if (compensated) {
+                std::vector<Real> low(n_);
+                for (int i = 0; i < n_; ++i) low[i] = Real(s.position[d][i] - double(Real(s.position[d][i])));
+                B::upload(xLow_[d], low);
+                xLow0_[d].resize(n_);
+            }
         }
         B::upload(rho_, converted(s.density));
         for (Array<Real>* a : {&rho0_, &p_, &c_, &drho_}) a->resize(n_);
@@ -92,6 +101,10 @@ public:
         s.step = step_;
         for (int d = 0; d < 3; ++d) {
             s.position[d] = d < Dim ? widened(x_[d]) : std::vector<double>();
+            if (compensated && d < Dim) {
+                const std::vector<double> low = widened(xLow_[d]);
+                for (std::size_t i = 0; i < low.size(); ++i) s.position[d][i] += low[i];
+            }
             s.velocity[d] = d < Dim ? widened(u_[d]) : std::vector<double>();
         }
         s.density = widened(rho_);
@@ -154,6 +167,7 @@ public:
         for (int d = 0; d < Dim; ++d) {
             x_[d].swap(x0_[d]);
             u_[d].swap(u0_[d]);
+            xLow_[d].swap(xLow0_[d]);
         }
         rho_.swap(rho0_);
         time_ = last_.time;
@@ -181,6 +195,7 @@ public:
                             solidCellStart_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x_[d].bytes() + u_[d].bytes() + x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
+                     xLow_[d].bytes() + xLow0_[d].bytes() +
                      solidX_[d].bytes() + solidNormal_[d].bytes();
         return bytes + B::scratchBytes();
     }
@@ -195,6 +210,8 @@ private:
             v.x0[d] = x0_[d].data();
             v.u0[d] = u0_[d].data();
             v.a[d] = a_[d].data();
+            v.xLow[d] = xLow_[d].data();
+            v.xLow0[d] = xLow0_[d].data();
         }
         v.rho = rho_.data();
         v.p = p_.data();
@@ -215,6 +232,7 @@ private:
         for (int d = 0; d < Dim; ++d) {
             x_[d].swap(x0_[d]);
             u_[d].swap(u0_[d]);
+            xLow_[d].swap(xLow0_[d]);
         }
         rho_.swap(rho0_);
         id_.swap(idSpare_);
@@ -324,6 +342,8 @@ private:
     std::int64_t step_ = 0;
     int n_ = 0;
     Array<Real> x_[Dim], u_[Dim], x0_[Dim], u0_[Dim], a_[Dim];
+    static constexpr bool compensated = FluidView<Real, Dim>::compensated;
+    Array<Real> xLow_[Dim], xLow0_[Dim];   // float only: remainders of x and x0 (empty in double)
     Array<Real> rho_, rho0_, p_, c_, drho_;
     Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
     std::vector<double> bodyHeight_;

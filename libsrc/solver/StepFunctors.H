@@ -28,6 +28,16 @@ struct FluidView {
     int* id;
     int* cell;
     int* behindWall;   // set by EvaluateRates: the particle is behind a wall (guard)
+    // Float only: the rounding remainders of x and x0 (integrators/RungeKutta2.H, advanceCompensated).
+    Real* xLow[Dim];
+    Real* xLow0[Dim];
+    static constexpr bool compensated = sizeof(Real) < sizeof(double);
+
+    // x_{n+1} = x_n + step in component d of particle i, from the start-of-step position x0.
+    SPH_HD SPH_INLINE void advancePosition(int d, int i, Real step) const {
+        if constexpr (compensated) advanceCompensated(x0[d][i], xLow0[d][i], step, x[d][i], xLow[d][i]);
+        else x[d][i] = x0[d][i] + step;
+    }
 };
 
 // Solid particles of one group (the fixed walls, or one moving body in its own frame), sorted by the
@@ -72,6 +82,7 @@ struct GatherSorted {
         for (int d = 0; d < Dim; ++d) {
             f.x[d][i] = f.x0[d][from];
             f.u[d][i] = f.u0[d][from];
+            if constexpr (FluidView<Real, Dim>::compensated) f.xLow[d][i] = f.xLow0[d][from];
         }
         const Real rho = f.rho0[from];
         f.rho[i] = rho;
@@ -198,7 +209,8 @@ struct PredictHalfStep {
         for (int d = 0; d < Dim; ++d) {
             f.x0[d][i] = f.x[d][i];
             f.u0[d][i] = f.u[d][i];
-            f.x[d][i] = rk2Midpoint(f.x0[d][i], f.u0[d][i], halfDt);
+            if constexpr (FluidView<Real, Dim>::compensated) f.xLow0[d][i] = f.xLow[d][i];
+            f.x[d][i] = rk2Midpoint(f.x0[d][i], f.u0[d][i], halfDt);  // the midpoint needs no remainder
             f.u[d][i] = rk2Midpoint(f.u0[d][i], f.a[d][i], halfDt);
         }
         f.rho0[i] = f.rho[i];
@@ -216,7 +228,7 @@ struct CorrectFullStep {
     Real dt;
     SPH_HD void operator()(int i) const {
         for (int d = 0; d < Dim; ++d) {
-            f.x[d][i] = rk2Full(f.x0[d][i], f.u[d][i], dt);   // midpoint velocity
+            f.advancePosition(d, i, dt * f.u[d][i]);   // rk2Full with the midpoint velocity
             f.u[d][i] = rk2Full(f.u0[d][i], f.a[d][i], dt);
         }
         f.rho[i] = rk2Full(f.rho0[i], f.drho[i], dt);
@@ -233,7 +245,7 @@ struct CorrectSymplectic {
     SPH_HD void operator()(int i) const {
         for (int d = 0; d < Dim; ++d) {
             const Real u = f.u0[d][i] + dt * f.a[d][i];
-            f.x[d][i] = f.x0[d][i] + Real(0.5) * dt * (f.u0[d][i] + u);
+            f.advancePosition(d, i, Real(0.5) * dt * (f.u0[d][i] + u));
             f.u[d][i] = u;
         }
         const Real e = -f.drho[i] * dt / f.rho[i];

@@ -7,7 +7,7 @@ import numpy as np
 def read(path):
     raw = open(path, "rb").read()
     magic, version, dim, prec, bodies, nf, ns, t, dt, step, payload, checksum = struct.unpack("<8s4I2Q2dq2Q", raw[:80])
-    assert magic == b"SPHSTATE", path
+    assert magic == b"SPHSTATE" and version == 2, path  # version 2: positions in double
     real = np.float32 if prec == 4 else np.float64
     off = 80
     def take(dtype, n):
@@ -15,7 +15,7 @@ def read(path):
         a = np.frombuffer(raw, dtype=dtype, count=n, offset=off)
         off += a.nbytes
         return a.astype(np.float64) if dtype != np.int32 else a
-    pos = np.stack([take(real, nf) for _ in range(dim)], axis=1)
+    pos = np.stack([take(np.float64, nf) for _ in range(dim)], axis=1)
     vel = np.stack([take(real, nf) for _ in range(dim)], axis=1)
     rho = take(real, nf)
     ids = take(np.int32, nf)

@@ -16,14 +16,15 @@ a = ap.parse_args()
 def read(path):
     raw = open(path, "rb").read()
     magic, version, dim, prec, bodies, nf, ns, t, dt, step, payload, checksum = struct.unpack("<8s4I2Q2dq2Q", raw[:80])
+    assert magic == b"SPHSTATE" and version == 2, path  # version 2: positions in double
     real = np.float32 if prec == 4 else np.float64
     off = 80
-    def take(n):
+    def take(n, dtype=real):
         nonlocal off
-        v = np.frombuffer(raw, dtype=real, count=n, offset=off)
+        v = np.frombuffer(raw, dtype=dtype, count=n, offset=off)
         off += v.nbytes
         return v.astype(np.float64)
-    pos = np.stack([take(nf) for _ in range(dim)], axis=1)
+    pos = np.stack([take(nf, np.float64) for _ in range(dim)], axis=1)
     vel = np.stack([take(nf) for _ in range(dim)], axis=1)
     rho = take(nf)
     return t, step, dim, pos, vel, rho

@@ -195,3 +195,35 @@ TEST(Engine, GuardFlagsAParticleBehindAWall) {
     engine->upload(s);
     EXPECT_EQ(engine->step(TimeStepControl(), 1e9).guard, 0);
 }
+
+TEST(Engine, FloatPositionsTakeSmallStepsFarFromTheOrigin) {
+    // A lone particle at x = 3.9 m drifting at 1 mm/s: each step moves it 1e-7 m, below half the float
+    // spacing there (2.4e-7 m), so a plain float position would never move. The compensated position
+    // (RungeKutta2.H) must follow x0 + u t as the double engine does.
+    for (const int precision : {4, 8}) {
+        PhysicsParameters p = freeBlockParameters(2);
+        p.domainMin[0] = 0;
+        p.domainMax[0] = 4;
+        CaseState s;
+        s.dimension = 2;
+        s.position[0] = {3.9};
+        s.position[1] = {0.0};
+        s.velocity[0] = {1e-3};
+        s.velocity[1] = {0.0};
+        s.density = {1000};
+        s.fluidId = {0};
+        auto engine = makeHostEngine(precision, p);
+        engine->upload(s);
+        TimeStepControl control;
+        control.maxDeltaT = 1e-4;
+        for (int n = 0; n < 1000; ++n) engine->step(control, 1e9);
+        engine->download(s);
+        const double travelled = s.position[0][0] - 3.9;
+        EXPECT_NEAR(travelled, 1e-3 * engine->time(), 1e-3 * 1e-3 * engine->time()) << precision << "-byte reals";
+        EXPECT_NEAR(engine->time(), 0.1, 1e-9);
+        // Plain float arithmetic would not have moved it at all.
+        float plain = 3.9f;
+        for (int n = 0; n < 1000; ++n) plain += 1e-4f * 1e-3f;
+        EXPECT_EQ(plain, 3.9f);
+    }
+}
