@@ -83,6 +83,7 @@ static __global__ void cellStartKernel(int n, int nKeys, const int* sortedKey, i
 struct CudaBackend {
     static constexpr const char* name = "cuda";
     static constexpr int blockSize = 256;
+    static constexpr int neighbourChunk = 16;   // rates loop: test 16 candidates, then run their pairs (NOTES)
 
     template <class T>
     class Array {

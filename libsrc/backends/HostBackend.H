@@ -9,6 +9,7 @@ namespace sph {
 
 struct HostBackend {
     static constexpr const char* name = "cpu";
+    static constexpr int neighbourChunk = 1;   // rates loop: the plain loop is fastest on a CPU (NOTES)
 
     template <class T>
     class Array {

@@ -99,10 +99,15 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     p.integrator = dict.word("integrator", {"rungeKutta2", "symplectic"});
     if (dict.found("neighbourSearch")) {
         const Dictionary& search = dict.subDict("neighbourSearch");
-        search.checkKeys({"cellsPerSupport"});
-        const long cells = search.integer("cellsPerSupport");
+        search.checkKeys({"cellsPerSupport", "chunk"});
+        const long cells = search.integer("cellsPerSupport", p.cellsPerSupport);
         if (cells != 1 && cells != 2) search.fail("cellsPerSupport", "expected 1 or 2, got " + std::to_string(cells));
         p.cellsPerSupport = static_cast<int>(cells);
+        const long chunk = search.integer("chunk", p.neighbourChunk);
+        if (chunk < 0 || chunk > maxNeighbourChunk)
+            search.fail("chunk", "expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) + ", got " +
+                                     std::to_string(chunk));
+        p.neighbourChunk = static_cast<int>(chunk);
     }
 }
 

@@ -14,6 +14,7 @@ struct BenchmarkOptions {
     std::vector<std::string> backends;      // empty: cpu, plus cuda when present
     std::vector<int> threads;               // empty: all cores
     std::vector<int> cellsPerSupport;       // empty: the case's sphSchemes
+    std::vector<int> chunks;                // rates-loop candidate chunk; empty: the case's sphSchemes
     int steps = 200;
     std::string csv;
 };

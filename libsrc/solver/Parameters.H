@@ -7,6 +7,8 @@
 
 namespace sph {
 
+constexpr int maxNeighbourChunk = 32;   // the rates loop's candidate buffer (solver/StepFunctors.H)
+
 struct PhysicsParameters {
     int dimension = 2;
     double dp = 0, h = 0, mass = 0;
@@ -29,6 +31,8 @@ struct PhysicsParameters {
     std::vector<BodyMotion> bodies;
     double densityBand = 0.5;            // guard: density must stay within rho0 (1 +- band)
     int cellsPerSupport = 2;             // neighbour-grid cells across the support 2h (1 or 2; NOTES: 2 is faster)
+    int neighbourChunk = 0;              // candidates tested before their pairs run: 1 = plain loop, 0 = the
+                                         // backend's best (CPU 1, CUDA 16; NOTES: benchmarks)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }

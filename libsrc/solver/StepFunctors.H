@@ -8,6 +8,7 @@
 #include "interactions/FluidPair.H"
 #include "interactions/RepulsiveWall.H"
 #include "interactions/Scheme.H"
+#include "solver/Parameters.H"
 
 namespace sph {
 
@@ -104,6 +105,7 @@ struct EvaluateRates {
     RepulsiveWall<Real, Dim> wall;
     Real support2;
     Vec<Real, Dim> gravity;
+    int chunk;   // candidates tested before their pairs are evaluated, 1 .. maxNeighbourChunk
 
     using Particle = typename FluidPair<Real, Dim, S>::Particle;
 
@@ -122,14 +124,36 @@ struct EvaluateRates {
         Real densitySum = Real(0), diffusionSum = Real(0);
         Vec<Real, Dim> acceleration = Vec<Real, Dim>::zero();
 
+        // Each range is taken in chunks, in two passes: find the candidates inside the support, then
+        // evaluate those pairs. The threads of a GPU warp then run the pair terms together, about as often
+        // as the most neighbours one of them has, instead of at every candidate where any one has a hit
+        // (a quarter of the candidates are inside the support). The order of the sums is the same. Chunk 1
+        // is the plain loop, which a CPU runs faster (NOTES: benchmarks).
         int c[Dim];
         grid.decode(f.cell[i], c);
         grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
-            for (int j = begin; j < end; ++j) {
-                const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
-                const Real r2 = dot(rij, rij);
-                if (r2 >= support2 || j == i) continue;
-                pair.accumulate(pi, particle(j), rij, r2, densitySum, diffusionSum, acceleration);
+            if (chunk == 1) {
+                for (int j = begin; j < end; ++j) {
+                    const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
+                    const Real r2 = dot(rij, rij);
+                    if (r2 < support2 && j != i)
+                        pair.accumulate(pi, particle(j), rij, r2, densitySum, diffusionSum, acceleration);
+                }
+                return;
+            }
+            for (int first = begin; first < end; first += chunk) {
+                const int last = end - first > chunk ? first + chunk : end;
+                int inside[maxNeighbourChunk];
+                int count = 0;
+                for (int j = first; j < last; ++j) {
+                    const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
+                    if (dot(rij, rij) < support2 && j != i) inside[count++] = j;
+                }
+                for (int k = 0; k < count; ++k) {
+                    const int j = inside[k];
+                    const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
+                    pair.accumulate(pi, particle(j), rij, dot(rij, rij), densitySum, diffusionSum, acceleration);
+                }
             }
         });
 

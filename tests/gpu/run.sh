@@ -36,21 +36,26 @@ if [ "$mode" = quick ]; then
   exit 0
 fi
 
-say "benchmark: GPU, 1000 steps (4M: 200), neighbour cells of 2h (cps 1) and h (cps 2)"
-timeout 150 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -cellsPerSupport 1,2 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 200 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -cellsPerSupport 1,2 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 120 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -cellsPerSupport 1,2 -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+say "benchmark: GPU, 1000 steps (4M: 200), the default neighbour search (cells of h, chunk 16)"
+timeout 150 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 200 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 120 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) or 16"
+timeout 100 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 100 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,8,16,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 if command -v ncu > /dev/null; then
   say "ncu: kernel times of one step and the rates kernel's limits, 3D 1M float"
   for cps in 1 2; do
+    chunk=$([ $cps = 1 ] && echo 1 || echo 16)   # the old loop and the new default
+    echo "== ncu rates kernel, cellsPerSupport $cps, chunk $chunk" >> "$OUT/ncu_rates.txt"
     timeout 90 ncu --clock-control none --kernel-name-base demangled --launch-skip 40 --launch-count 24 --csv \
       --metrics gpu__time_duration.sum "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
-      -cellsPerSupport $cps -steps 3 > "$OUT/ncu_step_cps$cps.csv" 2>> "$log"
+      -cellsPerSupport $cps -chunk $chunk -steps 3 > "$OUT/ncu_step_cps$cps.csv" 2>> "$log"
     timeout 90 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
       --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats --section MemoryWorkloadAnalysis \
       --section WarpStateStats "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
-      -cellsPerSupport $cps -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
+      -cellsPerSupport $cps -chunk $chunk -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
   done
 fi
 

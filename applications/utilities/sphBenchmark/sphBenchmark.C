@@ -11,7 +11,7 @@ Description
 
 Usage
     sphBenchmark -case dir [-dp 0.02,0.01] [-precision float,double] [-backend cpu,cuda]
-                 [-threads 1,2] [-cellsPerSupport 1,2] [-steps 200] [-csv file]
+                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-steps 200] [-csv file]
 \*---------------------------------------------------------------------------*/
 #include "caseio/ArgList.H"
 #include "core/FatalError.H"
@@ -24,6 +24,7 @@ static int sphBenchmark(int argc, char** argv) {
                              {"backend", "list", "cpu,cuda (default: cpu, and cuda when a device is present)"},
                              {"threads", "list", "OpenMP thread counts for the cpu backend (default: all cores)"},
                              {"cellsPerSupport", "list", "Neighbour-grid cells across the support, 1 and/or 2 (default: sphSchemes)"},
+                             {"chunk", "list", "Candidates tested before their pairs run, 1 to 32 (default: sphSchemes)"},
                              {"steps", "n", "Timed steps per configuration (default 200)"},
                              {"csv", "file", "Append the rows to this CSV file"}});
     sph::BenchmarkOptions o;
@@ -34,6 +35,7 @@ static int sphBenchmark(int argc, char** argv) {
     if (args.found("threads")) for (double t : sph::parseList(args.value("threads"))) o.threads.push_back(int(t));
     if (args.found("cellsPerSupport"))
         for (double c : sph::parseList(args.value("cellsPerSupport"))) o.cellsPerSupport.push_back(int(c));
+    if (args.found("chunk")) for (double c : sph::parseList(args.value("chunk"))) o.chunks.push_back(int(c));
     if (args.found("steps")) o.steps = static_cast<int>(args.scalar("steps"));
     if (args.found("csv")) o.csv = args.value("csv");
     return sph::runBenchmark(o);
