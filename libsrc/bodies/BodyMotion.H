@@ -18,11 +18,16 @@ struct BodyMotion {
     double bottom = 0;  // vertical coordinate of the tank bottom
     double gravity = 9.81;
     double initialHeight = 0;  // Y(0)
+    // The box stops this far above the bottom (sphMakeCase: one particle spacing by default). Eq. 12
+    // lets Y fall towards 0 for ever, and once the gap is below a particle spacing the fluid layer
+    // under the box cannot be resolved: its particles are pinched into the box or the floor. The box
+    // is then moving at V = A sqrt(g d) Y/d, 5 cm/s at Y = 0.01 m, d = 0.21 m.
+    double clearance = 0;
 
     // dY/dt for the current height: the box falls, so this is -V.
     double heightRate(double Y) const {
         const double y = Y / depth;
-        if (y <= 0 || y >= 1) return 0;
+        if (Y <= clearance || y <= 0 || y >= 1) return 0;
         return -A * std::sqrt(gravity * depth) * y * std::sqrt(1 - y);
     }
 };

@@ -131,7 +131,7 @@ void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {
         const Dictionary& bodies = dict.subDict("bodies");
         for (const std::string& name : bodies.keys()) {
             const Dictionary& b = bodies.subDict(name);
-            b.checkKeys({"motion", "A", "depth", "bottom", "initialHeight"});
+            b.checkKeys({"motion", "A", "depth", "bottom", "initialHeight", "clearance"});
             BodyMotion m;
             m.name = name;
             m.law = b.word("motion", {"scottRussell"});
@@ -139,6 +139,7 @@ void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {
             m.depth = b.positiveScalar("depth");
             m.bottom = b.scalar("bottom");
             m.initialHeight = b.scalar("initialHeight");
+            m.clearance = b.scalar("clearance", 0.0);
             p.bodies.push_back(m);
         }
     }
@@ -171,7 +172,8 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
         for (const BodyMotion& b : p.bodies)
             o << "    " << b.name << "\n    {\n        motion        " << b.law << ";\n        A             " << b.A
               << ";\n        depth         " << b.depth << ";\n        bottom        " << b.bottom
-              << ";\n        initialHeight " << b.initialHeight << ";\n    }\n";
+              << ";\n        initialHeight " << b.initialHeight << ";\n        clearance     " << b.clearance
+              << ";\n    }\n";
         o << "}\n";
     }
     const std::string path = caseDir + "/constant/particleProperties";

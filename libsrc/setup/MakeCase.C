@@ -109,7 +109,7 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
         const Dictionary& bodies = dict.subDict("bodies");
         for (const std::string& name : bodies.keys()) {
             const Dictionary& b = bodies.subDict(name);
-            b.checkKeys({"type", "min", "max", "open", "motion", "A", "depth", "bottom"});
+            b.checkKeys({"type", "min", "max", "open", "motion", "A", "depth", "bottom", "clearance"});
             b.word("type", {"box"});
             const Box box = readBox(b, dim);
             if (!domain.contains(box.lo, dim, 0) || !domain.contains(box.hi, dim, 0))
@@ -120,6 +120,8 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
             m.A = b.scalar("A", 0.7);
             m.depth = b.positiveScalar("depth");
             m.bottom = b.scalar("bottom", 0.0);
+            m.clearance = b.scalar("clearance", p.dp);
+            if (m.clearance < 0) b.fail("clearance", "must not be negative");
             m.gravity = g;
             m.initialHeight = height(box.lo) - m.bottom;
             if (!(m.initialHeight > 0 && m.initialHeight < m.depth))

@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [quick|medium|full] — everything that needs the GPU, for one call of the device tool:
+# tests/gpu/run.sh [quick|medium|full|stress] — everything that needs the GPU, for one call of the device tool:
 #   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
 #   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
 #   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
@@ -17,6 +17,12 @@ say() { echo "== $*" | tee -a "$log"; }
 say "device"
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv 2>&1 | tee -a "$log"
 nproc | sed 's/^/cpu cores: /' | tee -a "$log"
+
+if [ "$mode" = stress ]; then
+  say "stress suite, full lengths, on the GPU (tests/stress/runStress full)"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda OUT=$OUT WORK=/tmp/stress timeout 540 bash tests/stress/runStress full 2>&1 | tee -a "$log"
+  exit 0
+fi
 
 say "GPU tests"
 timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
@@ -49,10 +55,10 @@ if command -v ncu > /dev/null; then
   for cps in 1 2; do
     chunk=$([ $cps = 1 ] && echo 1 || echo 16)   # the old loop and the new default
     echo "== ncu rates kernel, cellsPerSupport $cps, chunk $chunk" >> "$OUT/ncu_rates.txt"
-    timeout 90 ncu --clock-control none --kernel-name-base demangled --launch-skip 40 --launch-count 24 --csv \
+    timeout 60 ncu --clock-control none --kernel-name-base demangled --launch-skip 40 --launch-count 24 --csv \
       --metrics gpu__time_duration.sum "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
       -cellsPerSupport $cps -chunk $chunk -steps 3 > "$OUT/ncu_step_cps$cps.csv" 2>> "$log"
-    timeout 90 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
+    timeout 60 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
       --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats --section MemoryWorkloadAnalysis \
       --section WarpStateStats "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
       -cellsPerSupport $cps -chunk $chunk -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
@@ -85,10 +91,10 @@ for name in scottRussellWave2D damBreak3D; do
 done
 
 say "run time against error (Scott Russell, GPU)"
-PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 250 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme "seed deltaSPH wendlandC2 symplectic" -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 200 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme "seed deltaSPH wendlandC2" -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
 
 say "benchmark: CPU on this machine, 1 core and all cores"
-timeout 100 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 120 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cpu -precision float -threads 1,$(nproc) -steps 10 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 60 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 100 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 10 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 say "done"

@@ -192,6 +192,12 @@ TEST(BadInput, UnknownKeywordAndBadValue) {
     writeFile(t.c + "/system/controlDict", control);
     setEntry(t.c + "/system/sphSchemes", "kernel", "gaussian");
     expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "kernel", "gaussian", "cubicSpline or wendlandC2"});
+    setEntry(t.c + "/system/sphSchemes", "kernel", "cubicSpline");
+    const std::string schemes = readFile(t.c + "/system/sphSchemes");
+    writeFile(t.c + "/system/sphSchemes", schemes + "neighbourSearch { cellsPerSupport 3; }\n");
+    expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "cellsPerSupport", "expected 1 or 2, got 3"});
+    writeFile(t.c + "/system/sphSchemes", schemes + "neighbourSearch { chunk 33; }\n");
+    expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "chunk", "got 33"});
     EXPECT_EQ(resultsDigest(t.c), before);
 }
 

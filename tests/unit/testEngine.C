@@ -148,6 +148,11 @@ TEST(Engine, MovingBodyFollowsScottRussellLaw) {
     EXPECT_LT(s.bodyHeight[0], 0.9 * m.initialHeight);  // it fell
     // The law itself: V = A sqrt(g d) (Y/d) sqrt(1 - Y/d).
     EXPECT_NEAR(-m.heightRate(0.105), 0.7 * std::sqrt(9.81 * 0.21) * 0.5 * std::sqrt(0.5), 1e-12);
+    // It stops at its clearance above the bottom (and only there).
+    m.clearance = 0.01;
+    EXPECT_EQ(m.heightRate(0.01), 0.0);
+    EXPECT_EQ(m.heightRate(0.005), 0.0);
+    EXPECT_LT(m.heightRate(0.011), -0.05);
 }
 
 TEST(TimeStep, CflLimitsGrowthAndWriteLanding) {
