@@ -122,38 +122,42 @@ int runBenchmark(const BenchmarkOptions& o) {
                 throw FatalError("-chunk: expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) +
                                  ", got " + std::to_string(chunk));
         const std::size_t interactions = countInteractions(made.state, p);
+        struct Row { std::string backend, precision; int cells, chunk, threads; };
+        std::vector<Row> rows;
         for (const std::string& backendName : backends)
             for (const std::string& precision : o.precisions)
                 for (int cells : cellChoices)
                     for (int chunk : chunkChoices)
-                    for (int t : backendName == "cpu" ? threads : std::vector<int>{0}) {
-                    p.cellsPerSupport = cells;
-                    p.neighbourChunk = chunk;
-                    if (t > 0) omp_set_num_threads(t);
-                    const Backend backend = backendName == "cuda" ? Backend::cuda : Backend::cpu;
-                    auto engine = makeEngine(backend, precision == "float" ? 4 : 8, p);
-                    CaseState state = made.state;
-                    engine->upload(state);
-                    TimeStepControl control;
-                    for (int k = 0; k < 5; ++k) engine->step(control, 1e30);  // warm-up (first launches, caches)
-                    const auto start = std::chrono::steady_clock::now();
-                    for (int k = 0; k < o.steps; ++k) engine->step(control, 1e30);
-                    engine->download(state);  // also waits for the device
-                    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                    const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
-                    const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
-                    const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step
-                    const double bytes = double(engine->deviceBytes()) / total;
-                    std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %3d %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
-                                p.dimension, nf, total, precision.c_str(), backendName.c_str(), t, cells, chunk, wall, msStep, pps,
-                                msStep / (total / 1e6), pairsPerSecond, bytes);
-                    std::fflush(stdout);
-                    if (csv)
-                        csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << precision
-                            << "," << backendName << "," << t << "," << cells << "," << chunk << "," << o.steps << "," << wall << "," << msStep << ","
-                            << pps << "," << msStep / (total / 1e6) << "," << interactions << "," << pairsPerSecond
-                            << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
-                }
+                        for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
+                            rows.push_back({backendName, precision, cells, chunk, t});
+        for (const Row& row : rows) {
+            p.cellsPerSupport = row.cells;
+            p.neighbourChunk = row.chunk;
+            if (row.threads > 0) omp_set_num_threads(row.threads);
+            const Backend backend = row.backend == "cuda" ? Backend::cuda : Backend::cpu;
+            auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
+            CaseState state = made.state;
+            engine->upload(state);
+            TimeStepControl control;
+            for (int k = 0; k < 5; ++k) engine->step(control, 1e30);  // warm-up (first launches, caches)
+            const auto start = std::chrono::steady_clock::now();
+            for (int k = 0; k < o.steps; ++k) engine->step(control, 1e30);
+            engine->download(state);  // also waits for the device
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
+            const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
+            const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step
+            const double bytes = double(engine->deviceBytes()) / total;
+            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %3d %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+                        p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.threads, row.cells,
+                        row.chunk, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
+            std::fflush(stdout);
+            if (csv)
+                csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << row.precision << ","
+                    << row.backend << "," << row.threads << "," << row.cells << "," << row.chunk << "," << o.steps << ","
+                    << wall << "," << msStep << "," << pps << "," << msStep / (total / 1e6) << "," << interactions << ","
+                    << pairsPerSecond << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
+        }
     }
     std::cout << "\nEnd\n";
     return 0;
