@@ -42,28 +42,13 @@ if [ "$mode" = quick ]; then
   exit 0
 fi
 
+# Ordered by what matters most, so that a call cut short by its limit still returns the first parts.
 say "benchmark: GPU, 1000 steps (4M: 200), the default neighbour search (cells of h, chunk 16)"
-timeout 150 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 200 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 120 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) or 16"
-timeout 100 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 100 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,8,16,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-
-if command -v ncu > /dev/null; then
-  say "ncu: kernel times of one step and the rates kernel's limits, 3D 1M float"
-  for cps in 1 2; do
-    chunk=$([ $cps = 1 ] && echo 1 || echo 16)   # the old loop and the new default
-    echo "== ncu rates kernel, cellsPerSupport $cps, chunk $chunk" >> "$OUT/ncu_rates.txt"
-    timeout 60 ncu --clock-control none --kernel-name-base demangled --launch-skip 40 --launch-count 24 --csv \
-      --metrics gpu__time_duration.sum "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
-      -cellsPerSupport $cps -chunk $chunk -steps 3 > "$OUT/ncu_step_cps$cps.csv" 2>> "$log"
-    timeout 60 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
-      --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats --section MemoryWorkloadAnalysis \
-      --section WarpStateStats "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
-      -cellsPerSupport $cps -chunk $chunk -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
-  done
-fi
+timeout 40 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) to 32"
+timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,8,16,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 say "full runs on the GPU"
 precisions="float double"
@@ -76,7 +61,7 @@ for precision in $precisions; do
     sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
     "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
     start=$(date +%s%N)
-    timeout 120 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+    timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
     end=$(date +%s%N)
     echo "full run $name $precision dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
     grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
@@ -90,11 +75,28 @@ for name in scottRussellWave2D damBreak3D; do
   python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
 done
 
-say "run time against error (Scott Russell, GPU)"
-PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 200 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme "seed deltaSPH wendlandC2" -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+say "run time against error (Scott Russell, GPU, float, delta-SPH; the seed scheme at two resolutions)"
+PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 120 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+PATH=$bin:$PATH OUT=$OUT/rtveSeed WORK=/tmp/rtveSeed timeout 40 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0117 0.0045" -scheme seed -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+
+say "benchmark: GPU, 4M particles, 200 steps"
+timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 say "benchmark: CPU on this machine, 1 core and all cores"
-timeout 60 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cpu -threads 1,$(nproc) -steps 100 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 10 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 25 "$bin/sphBenchmark" -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 30 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+
+if command -v ncu > /dev/null; then
+  say "ncu: the rates kernel's limits, 3D 1M float (old loop: cps 1 chunk 1; new default: cps 2 chunk 16)"
+  for variant in "1 1" "2 16"; do
+    set -- $variant
+    echo "== ncu rates kernel, cellsPerSupport $1, chunk $2" >> "$OUT/ncu_rates.txt"
+    timeout 45 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
+      --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
+      "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda -cellsPerSupport $1 -chunk $2 -steps 1 2>&1 |
+      grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
+  done
+fi
 say "done"
