@@ -3,6 +3,8 @@
 #   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
 #   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
 #   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
+#   quick: tests and a small benchmark (about 30 s); medium: tests, benchmark, variants, float full
+#   runs, the GPU Pareto front (about 4 min); full: all of it (about 7 min); stress: runStress full.
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried.
 set -u -o pipefail
 cd "$(dirname "$0")/../.." || exit 1
@@ -68,8 +70,8 @@ for precision in $precisions; do
   done
 done
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
-[ "$mode" = medium ] && { say "done (medium)"; exit 0; }
 for name in scottRussellWave2D damBreak3D; do
+  [ "$mode" = medium ] && break
   last=$(ls -d /tmp/full_${name}_double/[0-9]* | sort -g | tail -1 | xargs basename)
   say "float against double, $name at $last"
   python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
@@ -78,6 +80,7 @@ done
 say "run time against error (Scott Russell, GPU, float, delta-SPH; the seed scheme at two resolutions)"
 PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 120 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
   -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+[ "$mode" = medium ] && { say "done (medium)"; exit 0; }
 PATH=$bin:$PATH OUT=$OUT/rtveSeed WORK=/tmp/rtveSeed timeout 40 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
   -dp "0.0117 0.0045" -scheme seed -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
 
