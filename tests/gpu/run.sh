@@ -41,6 +41,7 @@ if [ "$mode" = quick ]; then
   say "benchmark (quick)"
   bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
   bench -case $db -dp 0.0134,0.00423 -backend cuda -steps 200
+  bench -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 200
   exit 0
 fi
 
