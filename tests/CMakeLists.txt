@@ -23,3 +23,8 @@ if(SPH_HAVE_CUDA)
     SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(sphGpuTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 endif()
+
+# The stress suite's small versions (tests/stress/runStress ci): short runs that must stay stable.
+add_test(NAME stress.ci COMMAND ${CMAKE_SOURCE_DIR}/tests/stress/runStress ci)
+set_tests_properties(stress.ci PROPERTIES LABELS cpu TIMEOUT 600
+  ENVIRONMENT "SPH_BUILD_DIR=${CMAKE_BINARY_DIR};OUT=${CMAKE_BINARY_DIR}/stress-ci;WORK=${CMAKE_BINARY_DIR}/stress-ci/work")
