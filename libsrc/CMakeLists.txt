@@ -1,6 +1,6 @@
 # One shared library, libsph, from folders of one idea each. Host sources are *.C; the CUDA backend's
 # sources (*.cu) are added only when the CUDA language is on.
-set(SPH_FOLDERS core kernels eos grid interactions bodies integrators backends dictionary caseio vtkio setup solver post)
+set(SPH_FOLDERS core kernels eos grid interactions bodies integrators backends dictionary caseio vtkio setup solver post parallel)
 set(SPH_SOURCES)
 set(SPH_CUDA_SOURCES)
 foreach(folder ${SPH_FOLDERS})
@@ -22,3 +22,7 @@ else()
 endif()
 target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen Boost::program_options ${VTK_LIBRARIES})
+if(SPH_HAVE_MPI)
+  target_compile_definitions(sph PRIVATE SPH_HAVE_MPI=1)
+  target_link_libraries(sph PRIVATE MPI::MPI_CXX)
+endif()

@@ -94,14 +94,17 @@ void writeTimeDirectory(const std::string& caseDir, const std::string& name,
     fs::remove_all(old);
 }
 
-std::string writeSeries(const std::string& caseDir) {
+std::string caseName(const std::string& caseDir) {
     const fs::path dir = fs::absolute(caseDir).lexically_normal();
-    std::string caseName = dir.filename().string();
-    if (caseName.empty()) caseName = dir.parent_path().filename().string();
-    std::vector<std::pair<double, std::string>> series;
+    const std::string name = dir.filename().string();
+    return name.empty() ? dir.parent_path().filename().string() : name;
+}
+
+std::string writeSeries(const std::string& caseDir) {
+    std::vector<PvdEntry> series;
     for (const TimeDirectory& t : listTimes(caseDir))
         if (fs::exists(fs::path(caseDir) / t.name / vtkFileName)) series.push_back({t.value, t.name + "/" + vtkFileName});
-    const std::string path = (fs::path(caseDir) / (caseName + ".pvd")).string();
+    const std::string path = (fs::path(caseDir) / (caseName(caseDir) + ".pvd")).string();
     writePvd(path, series);
     return path;
 }

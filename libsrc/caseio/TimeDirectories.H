@@ -31,6 +31,9 @@ std::string checkCaseDir(const std::string& caseDir);
 void writeTimeDirectory(const std::string& caseDir, const std::string& name,
                         const std::function<void(const std::string&)>& fill);
 
+// The case's name: its folder's (also for "." or a trailing slash).
+std::string caseName(const std::string& caseDir);
+
 // Rewrites <case>/<caseName>.pvd listing <time>/particles.vtp for every time directory.
 std::string writeSeries(const std::string& caseDir);
 

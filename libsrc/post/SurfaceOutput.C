@@ -141,7 +141,7 @@ SurfaceTimeSummary writeSurfaceTime(const std::string& caseDir, const TimeDirect
 
 std::string writeSurfaceSeries(const std::string& caseDir) {
     const std::string dir = surfaceOutputDir(caseDir);
-    std::vector<std::pair<double, std::string>> series;
+    std::vector<PvdEntry> series;
     for (const TimeDirectory& t : listTimes(caseDir))
         if (fs::exists(dir + "/" + t.name + "/" + surfaceVtpName)) series.push_back({t.value, t.name + "/" + surfaceVtpName});
     const std::string path = dir + "/sphSurface.pvd";

@@ -2,6 +2,7 @@
 // bodies) on one backend (OpenMP host or CUDA device). The driver sees only this interface, so VTK,
 // Boost and the dictionaries never reach CUDA code, and device state stays behind the pointer.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include "caseio/CaseState.H"
@@ -21,6 +22,13 @@ public:
     virtual ~Engine() = default;
     // Loads a state (the engine keeps its own copy in its precision, on its device).
     virtual void upload(const CaseState& state) = 0;
+    // Replaces the fluid particles only, keeping walls, bodies, time and step: a decomposed run's owned
+    // particles and ghosts after each step's exchange (parallel/SlabPartition.H).
+    virtual void replaceFluid(const CaseState& state) = 0;
+    // Decomposed runs: ghosts (fluid id < 0) are left out of the CFL maxima, the guards and the wall
+    // flags, and the two maxima are combined over the ranks by `reduceMaxima` before dt is chosen.
+    using MaximaReduction = std::function<void(double& maxSignal, double& maxAcceleration)>;
+    virtual void setDecomposed(MaximaReduction reduceMaxima) = 0;
     // Copies the current state back (only at write times).
     virtual void download(CaseState& state) const = 0;
     // After a step whose guard failed: returns to the state before it (the last good one).

@@ -63,8 +63,15 @@ public:
         B::download(behindWall_, flags);
         B::download(id_, ids);
         for (std::size_t i = 0; i < flags.size(); ++i)
-            if (flags[i]) found.push_back(ids[i]);
+            if (flags[i] && ids[i] >= 0) found.push_back(ids[i]);
         return found;
+    }
+
+    void replaceFluid(const CaseState& s) override { uploadFluid(s); }
+
+    void setDecomposed(MaximaReduction reduceMaxima) override {
+        decomposed_ = true;
+        reduceMaxima_ = std::move(reduceMaxima);
     }
 
 private:
@@ -72,6 +79,12 @@ private:
         time_ = s.time;
         previousDeltaT_ = s.previousDeltaT;
         step_ = s.step;
+        bodyHeight_ = s.bodyHeight;
+        uploadFluid(s);
+        uploadSolids(s);
+    }
+
+    void uploadFluid(const CaseState& s) {
         n_ = static_cast<int>(s.fluidCount());
         for (int d = 0; d < Dim; ++d) {
             B::upload(x_[d], converted(s.position[d]));
@@ -88,8 +101,6 @@ private:
         for (Array<Real>* a : {&rho0_, &p_, &c_, &drho_}) a->resize(n_);
         B::upload(id_, s.fluidId);
         for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
-        bodyHeight_ = s.bodyHeight;
-        uploadSolids(s);
     }
 
 public:
@@ -124,11 +135,12 @@ public:
         sortFluid();
         evaluateRates(bodyHeight_);
         Real maxSignal = 0, maxAcceleration = 0;
-        B::max2(n_, SignalAndAcceleration<Real, Dim>{view()}, maxSignal, maxAcceleration);
+        B::max2(n_, SignalAndAcceleration<Real, Dim>{view(), decomposed_}, maxSignal, maxAcceleration);
         report.maxSignal = maxSignal;
         report.maxAcceleration = maxAcceleration;
+        if (reduceMaxima_) reduceMaxima_(report.maxSignal, report.maxAcceleration);
         const double untilWrite = writeTime - time_;
-        const double dt = control.choose(params_.h, maxSignal, maxAcceleration, previousDeltaT_, untilWrite);
+        const double dt = control.choose(params_.h, report.maxSignal, report.maxAcceleration, previousDeltaT_, untilWrite);
         if (!(dt > 0) || !std::isfinite(dt))
             throw FatalError("time step " + std::to_string(dt) + " at Time = " + std::to_string(time_) +
                              ": max(c + |u|) = " + std::to_string(report.maxSignal) +
@@ -151,7 +163,7 @@ public:
         previousDeltaT_ = dt;
         ++step_;
         GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
-                                    Real(params_.rho0 * (1 + params_.densityBand))};
+                                    Real(params_.rho0 * (1 + params_.densityBand)), decomposed_};
         for (int d = 0; d < Dim; ++d) {
             guard.lo[d] = Real(params_.domainMin[d]);
             guard.hi[d] = Real(params_.domainMax[d]);
@@ -336,6 +348,8 @@ private:
     RepulsiveWall<Real, Dim> wall_{};
     Vec<Real, Dim> gravity_{};
     bool symplectic_ = params_.integrator == "symplectic";
+    bool decomposed_ = false;
+    MaximaReduction reduceMaxima_;
     CellGrid<Real, Dim> grid_{};
     double up_[3] = {0, 0, 0};
 

@@ -15,6 +15,8 @@
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "solver/Engine.H"
+#include "solver/Partition.H"
+#include "parallel/SlabPartition.H"
 #include "vtkio/VtkWriter.H"
 
 namespace sph {
@@ -65,7 +67,6 @@ void writeTime(const std::string& caseDir, const CaseState& state, const Physics
         writeStateFile(dir + "/" + stateFileName, state);
         writeVtp(dir + "/" + vtkFileName, snapshot);
     });
-    writeSeries(caseDir);
 }
 
 // Names the violated guard and the first offending particles (id, position, field and value).
@@ -109,56 +110,68 @@ std::string seconds(double s) {
 } // namespace
 
 int runSolve(const SolveOptions& o) {
-    const std::string caseDir = checkCaseDir(o.caseDir);
-    const ControlSettings control = readControlDict(caseDir);
-    PhysicsParameters params = readPhysics(caseDir);
-    params.densityBand = control.densityBand;
-    const TimeDirectory start = startDirectory(caseDir, o, control);
-    CaseState state = readStateFile(caseDir + "/" + start.name + "/" + stateFileName);
-    if (state.dimension != params.dimension)
-        throw FatalError(where(caseDir + "/" + start.name + "/" + stateFileName, 0) + "the particle file is " +
-                         std::to_string(state.dimension) + "D but constant/particleProperties says " +
-                         std::to_string(params.dimension) + "D");
-    if (state.bodyHeight.size() != params.bodies.size())
-        throw FatalError(where(caseDir + "/" + start.name + "/" + stateFileName, 0) +
-                         "the particle file does not match the bodies of constant/particleProperties (re-run sphMakeCase)");
-
-    banner(o, caseDir);
+    const std::unique_ptr<Partition> partition = o.parallel ? makeSlabPartition() : std::make_unique<Partition>();
+    std::string caseDir, root;
+    std::ostream nowhere(nullptr);
+    std::ostream& log = partition->master() ? std::cout : nowhere;
+    ControlSettings control;
+    PhysicsParameters params;
+    TimeDirectory start;
+    CaseState state;
     Backend backend = Backend::cpu;
     std::string why = "backend cpu in controlDict";
-    if (control.backend == "cuda") {
-        if (cudaDeviceCount() == 0)
-            throw FatalError(where(caseDir + "/system/controlDict", 0) +
-                             "keyword 'backend': cuda requested but no CUDA device is available" +
+    std::unique_ptr<Engine> engine;
+    partition->agreeOnSetup([&] {
+        caseDir = checkCaseDir(o.caseDir);
+        root = partition->timeRoot(caseDir);
+        control = readControlDict(caseDir);
+        params = readPhysics(caseDir);
+        params.densityBand = control.densityBand;
+        partition->configure(caseDir, params);
+        start = startDirectory(root, o, control);
+        state = readStateFile(root + "/" + start.name + "/" + stateFileName);
+        if (state.dimension != params.dimension)
+            throw FatalError(where(root + "/" + start.name + "/" + stateFileName, 0) + "the particle file is " +
+                             std::to_string(state.dimension) + "D but constant/particleProperties says " +
+                             std::to_string(params.dimension) + "D");
+        if (state.bodyHeight.size() != params.bodies.size())
+            throw FatalError(where(root + "/" + start.name + "/" + stateFileName, 0) +
+                             "the particle file does not match the bodies of constant/particleProperties (re-run sphMakeCase)");
+        if (control.backend == "cuda") {
+            if (cudaDeviceCount() == 0)
+                throw FatalError(where(caseDir + "/system/controlDict", 0) +
+                                 "keyword 'backend': cuda requested but no CUDA device is available" +
 #ifdef SPH_HAVE_CUDA
-                             std::string("")
+                                 std::string("")
 #else
-                             std::string(" (this build has no CUDA support)")
+                                 std::string(" (this build has no CUDA support)")
 #endif
-            );
-        backend = Backend::cuda;
-        why = "backend cuda in controlDict";
-    } else if (control.backend == "auto") {
-        backend = cudaDeviceCount() > 0 ? Backend::cuda : Backend::cpu;
-        why = backend == Backend::cuda ? "auto: CUDA device found" : "auto: no CUDA device found";
-    }
-    std::unique_ptr<Engine> engine = makeEngine(backend, control.precisionBytes, params);
+                );
+            backend = Backend::cuda;
+            why = "backend cuda in controlDict";
+        } else if (control.backend == "auto") {
+            backend = cudaDeviceCount() > 0 ? Backend::cuda : Backend::cpu;
+            why = backend == Backend::cuda ? "auto: CUDA device found" : "auto: no CUDA device found";
+        }
+        engine = makeEngine(backend, control.precisionBytes, params);
+    });
+    if (partition->master()) banner(o, caseDir);
     state.precisionBytes = control.precisionBytes;
-    engine->upload(state);
+    partition->load(*engine, state);
 
-    const std::size_t nf = state.fluidCount(), ns = state.solidCount(), total = nf + ns;
-    std::cout << "Backend    : " << (backend == Backend::cuda ? "cuda (" + cudaDeviceName() + ")"
-                                                                  : "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads)")
-              << "  [" << why << "]\n"
-              << "Precision  : " << (control.precisionBytes == 4 ? "float" : "double") << "\n"
-              << "Engine     : " << engine->describe() << "\n"
-              << "Particles  : " << nf << " fluid, " << ns << " boundary (" << total << " total)\n"
-              << "dp, h      : " << params.dp << ", " << params.h << "   c0 = " << params.soundSpeed() << " m/s\n"
-              << "Memory     : " << engine->deviceBytes() / 1048576.0 << " MiB particle data ("
-              << (total ? engine->deviceBytes() / total : 0) << " bytes/particle)\n"
-              << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
-              << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval
-              << "\n\n";
+    const std::size_t nf = partition->total(state.fluidCount()), ns = state.solidCount(), total = nf + ns;
+    log << "Backend    : " << (backend == Backend::cuda ? "cuda (" + cudaDeviceName() + ")"
+                                                        : "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads)")
+        << "  [" << why << "]\n"
+        << "Precision  : " << (control.precisionBytes == 4 ? "float" : "double") << "\n"
+        << "Engine     : " << engine->describe() << "\n"
+        << "Particles  : " << nf << " fluid, " << ns << " boundary (" << total << " total)\n"
+        << "dp, h      : " << params.dp << ", " << params.h << "   c0 = " << params.soundSpeed() << " m/s\n"
+        << "Memory     : " << engine->deviceBytes() / 1048576.0 << " MiB particle data ("
+        << (total ? engine->deviceBytes() / total : 0) << " bytes/particle" << (o.parallel ? ", rank 0" : "") << ")\n";
+    partition->describe(log);
+    log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
+        << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n\n";
 
     stopSignal = 0;
     std::signal(SIGINT, onSignal);
@@ -176,7 +189,7 @@ int runSolve(const SolveOptions& o) {
         const double rate = stepsSinceWrite / std::max(1e-9, w - lastWriteWall);
         const double simulatedPerWall = (engine->time() - startTime) / std::max(1e-9, w);
         const double remaining = simulatedPerWall > 0 ? (control.endTime - engine->time()) / simulatedPerWall : 0;
-        std::cout << "Time = " << timeName(engine->time()) << "\n"
+        log << "Time = " << timeName(engine->time()) << "\n"
                   << "deltaT = " << last.deltaT << "  steps = " << steps << "  steps/s = " << std::setprecision(4)
                   << rate << "  particle-steps/s = " << rate * total << std::setprecision(6) << "\n"
                   << "max(c+|u|) = " << last.maxSignal << "  max|a| = " << last.maxAcceleration << "\n"
@@ -191,18 +204,25 @@ int runSolve(const SolveOptions& o) {
     };
 
     const double wi = control.writeInterval;
-    double firstDeltaT = 0;
+    double firstDeltaT = 0, stepSeconds = 0;
     while (engine->time() < control.endTime) {
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
         const double nextWrite = std::min(k * wi, control.endTime);
+        const auto stepStart = std::chrono::steady_clock::now();
         last = engine->step(control.timeStep, nextWrite);
+        stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
         ++steps;
         ++stepsSinceWrite;
         if (firstDeltaT == 0) firstDeltaT = last.deltaT;
         const bool landing = engine->time() == nextWrite;  // a landing step may be legitimately short
         const bool collapsed = !landing && last.deltaT < control.timeStep.minDeltaTFraction * firstDeltaT;
-        if (last.guard || collapsed) {
-            engine->download(state);
+        // Every rank must take the same branch below: the guard, a signal and the master's progress
+        // clock are combined over the ranks (dt, and with it `collapsed`, is already the same on all).
+        int flags[3] = {last.guard, static_cast<int>(stopSignal), partition->master() && wall() - lastProgressWall > 30};
+        const int localGuard = last.guard;
+        partition->agree(flags, 3);
+        if (flags[0] || collapsed) {
+            partition->owned(*engine, state);
             const std::string diagnosis =
                 collapsed ? "the time step collapsed: deltaT = " + std::to_string(last.deltaT) + " < " +
                                 std::to_string(control.timeStep.minDeltaTFraction) + " x the first deltaT " +
@@ -210,35 +230,43 @@ int runSolve(const SolveOptions& o) {
                                 ", max(c+|u|) = " + std::to_string(last.maxSignal) + ")"
                           : diagnoseGuard(state, params, control.densityBand, engine->particlesBehindWalls());
             engine->restorePreviousStep();
-            engine->download(state);
-            writeTime(caseDir, state, params);
-            std::cerr << "\n" << fatalPrefix() << "\nguard failed at step " << state.step + 1 << " (Time = "
-                      << timeName(state.time) << " + " << last.deltaT << "): " << diagnosis
-                      << "\nThe last good state is written to " << caseDir << "/" << timeName(state.time) << "\n"
-                      << std::endl;
+            partition->owned(*engine, state);
+            writeTime(root, state, params);
+            partition->written(caseDir);
+            if (localGuard || (collapsed && partition->master()))
+                std::cerr << "\n" << fatalPrefix() << "\nguard failed at step " << state.step + 1 << " (Time = "
+                          << timeName(state.time) << " + " << last.deltaT << "): " << diagnosis
+                          << "\nThe last good state is written to " << root << "/" << timeName(state.time) << "\n"
+                          << std::endl;
             return 3;
         }
-        if (engine->time() == nextWrite || stopSignal) {
-            engine->download(state);
-            writeTime(caseDir, state, params);
+        partition->exchange(*engine);
+        if (engine->time() == nextWrite || flags[1]) {
+            partition->owned(*engine, state);
+            writeTime(root, state, params);
+            partition->written(caseDir);
             report(true);
-        } else if (wall() - lastProgressWall > 30) {
+        } else if (flags[2]) {
             report(false);
         }
-        if (stopSignal) {
-            std::cerr << "\n" << fatalPrefix() << "\nstopped by signal " << (stopSignal == SIGINT ? "SIGINT" : "SIGTERM")
-                      << " at Time = " << timeName(engine->time()) << "; the state is written to " << caseDir << "/"
-                      << timeName(engine->time()) << " (restart with startFrom latestTime)\n" << std::endl;
-            return 128 + stopSignal;
+        if (flags[1]) {
+            if (partition->master())
+                std::cerr << "\n" << fatalPrefix() << "\nstopped by signal "
+                          << (flags[1] == SIGINT ? "SIGINT" : "SIGTERM") << " at Time = " << timeName(engine->time())
+                          << "; the state is written to " << root << "/" << timeName(engine->time())
+                          << " (restart with startFrom latestTime)\n" << std::endl;
+            return 128 + flags[1];
         }
     }
 
     const double w = wall();
-    std::cout << "End of run: " << steps << " steps to Time = " << timeName(engine->time()) << ", " << total
-              << " particles\nMean steps/s = " << steps / std::max(1e-9, w) << "  particle-steps/s = "
-              << steps * double(total) / std::max(1e-9, w) << "\nExecutionTime = "
-              << double(std::clock() - cpuStart) / CLOCKS_PER_SEC << " s  ClockTime = " << std::lround(w)
-              << " s\nResults: " << writeSeries(caseDir) << "\n\nEnd\n" << std::endl;
+    const std::string series = partition->written(caseDir);
+    log << "End of run: " << steps << " steps to Time = " << timeName(engine->time()) << ", " << total
+        << " particles\nMean steps/s = " << steps / std::max(1e-9, w) << "  particle-steps/s = "
+        << steps * double(total) / std::max(1e-9, w) << "\nExecutionTime = "
+        << double(std::clock() - cpuStart) / CLOCKS_PER_SEC << " s  ClockTime = " << std::lround(w) << " s\n";
+    partition->summary(log, stepSeconds);
+    log << "Results: " << series << "\n\nEnd\n" << std::endl;
     return 0;
 }
 

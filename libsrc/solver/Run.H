@@ -10,6 +10,7 @@ struct SolveOptions {
     std::string commandLine;
     std::string startTime;   // -time: start from this time directory (overrides controlDict)
     bool latestTime = false; // -latestTime
+    bool parallel = false;   // -parallel: one slab of a decomposed case per MPI rank (MpiSession running)
 };
 
 // Returns the exit code (0 on success, non-zero when stopped by a signal). Throws FatalError on bad input.

@@ -187,7 +187,12 @@ struct EvaluateRates {
 template <class Real, int Dim>
 struct SignalAndAcceleration {
     FluidView<Real, Dim> f;
+    bool skipGhosts;   // decomposed runs: a ghost (id < 0) is another rank's particle, its rates incomplete
     SPH_HD void operator()(int i, Real& signal, Real& acceleration) const {
+        if (skipGhosts && f.id[i] < 0) {
+            signal = acceleration = Real(0);
+            return;
+        }
         const Vec<Real, Dim> u = load<Real, Dim>(f.u, i), a = load<Real, Dim>(f.a, i);
         signal = f.c[i] + msqrt(dot(u, u));
         acceleration = msqrt(dot(a, a));
@@ -203,7 +208,9 @@ struct GuardCheck {
     FluidView<Real, Dim> f;
     Real lo[Dim], hi[Dim];
     Real rhoMin, rhoMax;
+    bool skipGhosts;   // a ghost is checked by the rank that owns it
     SPH_HD SPH_INLINE Real code(int i) const {
+        if (skipGhosts && f.id[i] < 0) return Real(0);
         const Real rho = f.rho[i];
         bool finite = rho == rho && mabs(rho) < Real(1e30);
         bool inside = true;

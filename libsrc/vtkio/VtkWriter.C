@@ -178,7 +178,7 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s) {
     commit(tmp, path);
 }
 
-void writePvd(const std::string& path, const std::vector<std::pair<double, std::string>>& series) {
+void writePvd(const std::string& path, const std::vector<PvdEntry>& series) {
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp);
@@ -186,11 +186,11 @@ void writePvd(const std::string& path, const std::vector<std::pair<double, std::
         out << "<?xml version=\"1.0\"?>\n"
                "<VTKFile type=\"Collection\" version=\"0.1\">\n"
                "  <Collection>\n";
-        for (const auto& [time, file] : series) {
+        for (const PvdEntry& e : series) {
             char timestep[32];
-            std::snprintf(timestep, sizeof timestep, "%.10g", time);
-            out << "    <DataSet timestep=\"" << timestep << "\" group=\"\" part=\"0\" file=\""
-                << xmlEscaped(file) << "\"/>\n";
+            std::snprintf(timestep, sizeof timestep, "%.10g", e.time);
+            out << "    <DataSet timestep=\"" << timestep << "\" group=\"\" part=\"" << e.part << "\" file=\""
+                << xmlEscaped(e.file) << "\"/>\n";
         }
         out << "  </Collection>\n"
                "</VTKFile>\n";

@@ -18,9 +18,16 @@ namespace sph {
 // never leaves a half-written file. Throws FatalError naming path on inconsistent sizes or failure.
 void writeVtp(const std::string& path, const ParticleSnapshot& s);
 
-// Writes a ParaView collection file listing (timestep, file) entries; file paths are written as given
-// (relative to the .pvd's folder, as ParaView resolves them). Atomic like writeVtp.
-void writePvd(const std::string& path, const std::vector<std::pair<double, std::string>>& series);
+// One dataset of a ParaView collection: a time, the file (relative to the .pvd's folder, as ParaView
+// resolves it) and its part (a decomposed run's rank; ParaView joins the parts of one time).
+struct PvdEntry {
+    double time;
+    std::string file;
+    int part = 0;
+};
+
+// Writes a ParaView collection file listing the entries. Atomic like writeVtp.
+void writePvd(const std::string& path, const std::vector<PvdEntry>& series);
 
 // Reads a .vtp written by writeVtp. Point arrays other than the standard ones become extraScalars
 // (single-component arrays only, since extraScalars holds scalars); dimension is 3 if any z != 0,

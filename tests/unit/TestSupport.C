@@ -100,8 +100,9 @@ void setEntry(const std::string& path, const std::string& key, const std::string
     writeFile(path, out.str());
 }
 
-RunResult runApp(const std::string& app, const std::string& args) {
-    const std::string command = std::string(SPH_BIN_DIR) + "/" + app + " " + args + " 2>&1";
+namespace {
+RunResult runCommand(const std::string& shellCommand) {
+    const std::string command = shellCommand + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) throw std::runtime_error("cannot run " + command);
     std::string output;
@@ -110,6 +111,23 @@ RunResult runApp(const std::string& app, const std::string& args) {
     while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
+}
+} // namespace
+
+RunResult runApp(const std::string& app, const std::string& args) {
+    return runCommand(std::string(SPH_BIN_DIR) + "/" + app + " " + args);
+}
+
+RunResult runMpi(int ranks, const std::string& app, const std::string& args) {
+    // Open MPI refuses root unless told (containers, CI), and more ranks than cores unless oversubscribed.
+    return runCommand("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 mpirun --oversubscribe -np " +
+                      std::to_string(ranks) + " " + std::string(SPH_BIN_DIR) + "/" + app + " " + args);
+}
+
+bool mpiAvailable() {
+    static const bool available = std::system("command -v mpirun > /dev/null 2>&1") == 0 &&
+                                  runApp("sphSolve", "-parallel -case /nonexistent").output.find("no MPI support") == std::string::npos;
+    return available;
 }
 
 void expectRejected(const RunResult& r, const std::vector<std::string>& mentions) {

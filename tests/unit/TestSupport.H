@@ -37,6 +37,11 @@ struct RunResult {
 // Runs an application from the build's bin directory with arguments (a shell-quoted string).
 RunResult runApp(const std::string& app, const std::string& args);
 
+// Runs an application on `ranks` MPI ranks (mpirun, oversubscribed, one OpenMP thread a rank).
+RunResult runMpi(int ranks, const std::string& app, const std::string& args);
+// Decomposed runs can be tested here: mpirun is on the PATH and sphSolve was built with MPI.
+bool mpiAvailable();
+
 // A rejected command: non-zero exit, the fatal-error prefix, and each of `mentions` in the output
 // (the file, line and keyword a message must name). GoogleTest expectations.
 void expectRejected(const RunResult& r, const std::vector<std::string>& mentions);

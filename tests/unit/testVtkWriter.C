@@ -153,8 +153,8 @@ TEST_F(VtkWriterTest, ReadVtpSetsDimensionThreeWhenAnyZIsNonZero) {
 }
 
 TEST_F(VtkWriterTest, PvdParsesAndListsEveryFileAndTimestep) {
-    const std::vector<std::pair<double, std::string>> series = {
-        {0.0, "VTK/case_0.vtp"}, {0.1234567891, "VTK/case_1.vtp"}, {2.5, "VTK/case_2.vtp"}};
+    const std::vector<sph::PvdEntry> series = {
+        {0.0, "VTK/case_0.vtp"}, {0.1234567891, "VTK/case_1.vtp", 1}, {2.5, "VTK/case_2.vtp", 2}};
     const std::string path = file("case.pvd");
     sph::writePvd(path, series);
     EXPECT_FALSE(fs::exists(path + ".tmp"));
@@ -172,10 +172,13 @@ TEST_F(VtkWriterTest, PvdParsesAndListsEveryFileAndTimestep) {
     for (int i = 0; i < 3; ++i) {
         vtkXMLDataElement* entry = collection->GetNestedElement(i);
         EXPECT_STREQ(entry->GetName(), "DataSet");
-        EXPECT_STREQ(entry->GetAttribute("file"), series[i].second.c_str());
+        EXPECT_STREQ(entry->GetAttribute("file"), series[i].file.c_str());
         double t = -1;
         ASSERT_EQ(entry->GetScalarAttribute("timestep", t), 1);
-        EXPECT_DOUBLE_EQ(t, series[i].first);
+        EXPECT_DOUBLE_EQ(t, series[i].time);
+        int part = -1;
+        ASSERT_EQ(entry->GetScalarAttribute("part", part), 1);
+        EXPECT_EQ(part, series[i].part);
     }
     EXPECT_NE(slurp(path).find("timestep=\"0.1234567891\""), std::string::npos);
 }

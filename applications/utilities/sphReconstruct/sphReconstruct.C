@@ -1,0 +1,34 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphReconstruct
+
+Description
+    Joins the processor<N>/<time>/ folders of a decomposed run into <case>/<time>/ (fluid in id order),
+    as reconstructPar does, and rewrites <case>/<case>.pvd. Every processor folder must hold each
+    selected time; nothing is written otherwise.
+
+Usage
+    sphReconstruct [-case dir] [-time t[,t2...] | -latestTime]
+\*---------------------------------------------------------------------------*/
+#include <iostream>
+#include "caseio/ArgList.H"
+#include "caseio/TimeDirectories.H"
+#include "core/FatalError.H"
+#include "parallel/SlabDecomposition.H"
+
+static int sphReconstruct(int argc, char** argv) {
+    const sph::ArgList args(argc, argv, "Joins a decomposed run's processor<N>/ time directories into the case.",
+                            sph::ArgList::timeOptions());
+    const std::string caseDir = sph::checkCaseDir(args.caseDir());
+    if (sph::processorCount(caseDir) == 0)
+        throw sph::FatalError("case '" + caseDir + "' has no processor folders (run sphDecompose and sphSolve -parallel)");
+    const auto times = sph::selectTimes(sph::processorDir(caseDir, 0), args.found("time") ? args.value("time") : "",
+                                        args.found("latestTime"));
+    std::cout << "sphReconstruct: " << caseDir << ", " << sph::processorCount(caseDir) << " processors, "
+              << times.size() << " time(s)\n";
+    sph::reconstructCase(caseDir, times, std::cout);
+    std::cout << "\nEnd\n";
+    return 0;
+}
+
+int main(int argc, char** argv) { return sph::runGuarded(sphReconstruct, argc, argv); }
