@@ -11,6 +11,7 @@
 #include "core/FatalError.H"
 #include "dictionary/Dictionary.H"
 #include "post/Plot.H"
+#include "post/ReferenceRun.H"
 #include "post/SurfaceOutput.H"
 
 namespace fs = std::filesystem;
@@ -86,23 +87,19 @@ void writeText(const std::string& path, const std::string& text) {
 
 const char* source(bool fitted) { return fitted ? "fitted" : "given"; }
 
-} // namespace
+// The keywords every solution's coefficients share: which samples, where, from when.
+void readSampling(const Dictionary& c, SurfaceErrorSettings& s) {
+    const std::vector<double> window = c.vector("window", 2);
+    if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
+    s.window[0] = window[0];
+    s.window[1] = window[1];
+    s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
+    s.startTime = c.scalar("startTime");
+    s.surface = c.word("surface", {"particles", "elevation"});
+}
 
-SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
-    SurfaceErrorSettings s;
-    s.dictPath = caseDir + "/system/sphErrorDict";
-    const Dictionary dict = Dictionary::readFile(s.dictPath);
-    dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs"});
-    s.solution = dict.word("solution", {"solitaryWave"});
-    const PhysicsParameters p = readPhysics(caseDir);
-    if (p.dimension != 2)
-        dict.fail("solution", "solitaryWave is a 2D solution (seed Eq. 13), but this case is " +
-                                  std::to_string(p.dimension) + "D (constant/particleProperties)");
-    s.writePlots = dict.boolean("writePlots", true);
-    s.plotTimes = dict.scalarList("plotTimes");
-    s.plotTimesLine = dict.lineOf("plotTimes");
-
-    const Dictionary& c = dict.subDict("solitaryWaveCoeffs");
+void readSolitaryWaveCoeffs(const Dictionary& dict, const Dictionary& c, const PhysicsParameters& p,
+                            SurfaceErrorSettings& s) {
     c.checkKeys({"depth", "amplitude", "crest", "window", "crestWindow", "startTime", "surface", "heightOffset"});
     // depth case: the still water the simulation holds (constant/particleProperties: the lattice fills
     // whole rows of dp, so it differs from the dictionary's depth by up to dp/2); a number: that depth
@@ -120,13 +117,7 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     readAmplitude(c, s.wave);
     readCrest(c, s.wave);
     s.crestLine = c.lineOf("crest");
-    const std::vector<double> window = c.vector("window", 2);
-    if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
-    s.window[0] = window[0];
-    s.window[1] = window[1];
-    s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
-    s.startTime = c.scalar("startTime");
-    s.surface = c.word("surface", {"particles", "elevation"});
+    readSampling(c, s);
     // A number [m], or halfSpacing: dp/2, from the surface particles' centres to the edge of their
     // lattice cells (the free surface of the initial lattice).
     const std::vector<Token>& offset = c.tokens("heightOffset");
@@ -134,6 +125,66 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
         s.heightOffset = 0.5 * p.dp;
     else
         s.heightOffset = c.scalar("heightOffset");
+}
+
+void readReferenceRunCoeffs(const Dictionary& c, const std::string& caseDir, const PhysicsParameters& p,
+                            SurfaceErrorSettings& s) {
+    c.checkKeys({"case", "window", "crestWindow", "startTime", "surface"});
+    s.stillWaterLevel = p.stillWaterLevel;
+    readReferenceCase(c, caseDir, p.dimension, s);
+    readSampling(c, s);
+}
+
+SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
+    SolutionKind kind;
+    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source"};
+    kind.profileColumn = "analytic_elevation";
+    kind.curveTitle = "analytic (seed Eq. 13)";
+    const SolitaryWaveModel model = s.wave;
+    kind.checkTimes = [model, dictPath = s.dictPath, crestLine = s.crestLine](const std::vector<TimeDirectory>& times) {
+        if (model.crest != SolitaryWaveModel::Crest::table) return;
+        const double first = model.crestTable.front().first, last = model.crestTable.back().first;
+        for (const TimeDirectory& t : times)
+            if ((t.value < first && !sameTime(t.value, first)) || (t.value > last && !sameTime(t.value, last)))
+                throw FatalError(where(dictPath, crestLine) + "keyword 'crest': the table covers times " + number(first) +
+                                 " .. " + number(last) + ", not the compared time " + t.name);
+    };
+    kind.compare = [model, crestWindow = s.crestWindow](const TimeDirectory& t, std::vector<ElevationSample> samples) {
+        const SolitaryWave wave = fitSolitaryWave(model, t.value, samples);
+        if (crestWindow > 0) keepNearCrest(samples, wave, crestWindow, t);
+        TimeComparison c;
+        for (const ElevationSample& e : samples) c.solution.push_back(wave.elevation(e.x));
+        c.samples = std::move(samples);
+        const char* amplitudeSource = source(model.fitAmplitude);
+        const char* crestSource = source(model.crest == SolitaryWaveModel::Crest::fit);
+        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource};
+        c.description = "a = " + number(wave.amplitude) + " m " + amplitudeSource + ", x_c = " + number(wave.crest) +
+                        " m " + crestSource;
+        return c;
+    };
+    return kind;
+}
+
+} // namespace
+
+SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
+    SurfaceErrorSettings s;
+    s.dictPath = caseDir + "/system/sphErrorDict";
+    const Dictionary dict = Dictionary::readFile(s.dictPath);
+    dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs", "referenceRunCoeffs"});
+    s.solution = dict.word("solution", {"solitaryWave", "referenceRun"});
+    const PhysicsParameters p = readPhysics(caseDir);
+    if (p.dimension != 2)
+        dict.fail("solution", (s.solution == "solitaryWave" ? "solitaryWave is a 2D solution (seed Eq. 13)"
+                                                            : "referenceRun compares the elevation profiles of 2D runs") +
+                                  std::string(", but this case is ") + std::to_string(p.dimension) +
+                                  "D (constant/particleProperties)");
+    s.writePlots = dict.boolean("writePlots", true);
+    s.plotTimes = dict.scalarList("plotTimes");
+    s.plotTimesLine = dict.lineOf("plotTimes");
+    const Dictionary& coeffs = dict.subDict(s.solution + "Coeffs");
+    if (s.solution == "solitaryWave") readSolitaryWaveCoeffs(dict, coeffs, p, s);
+    else readReferenceRunCoeffs(coeffs, caseDir, p, s);
     return s;
 }
 
@@ -153,22 +204,26 @@ std::vector<ElevationSample> surfaceSamples(const std::string& caseDir, const Ti
     return samples;
 }
 
+void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wave, double crestWindow,
+                   const TimeDirectory& time) {
+    const double halfWidth = crestWindow / wave.inverseLength();
+    samples.erase(std::remove_if(samples.begin(), samples.end(),
+                                 [&](const ElevationSample& e) { return std::abs(e.x - wave.crest) > halfWidth; }),
+                  samples.end());
+    if (samples.empty()) throw FatalError("time " + time.name + ": no surface samples within crestWindow of the crest");
+}
+
 SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector<TimeDirectory>& selected,
                                    const SurfaceErrorSettings& s, std::ostream& log) {
+    const SolutionKind kind = s.solution == "referenceRun" ? referenceRunSolution(s) : solitaryWaveSolution(s);
     std::vector<TimeDirectory> times;
     for (const TimeDirectory& t : selected)
         if (t.value >= s.startTime || sameTime(t.value, s.startTime)) times.push_back(t);
     if (times.empty())
-        throw FatalError(where(s.dictPath, 0) + "no selected time is at or after solitaryWaveCoeffs.startTime " +
+        throw FatalError(where(s.dictPath, 0) + "no selected time is at or after " + s.solution + "Coeffs.startTime " +
                          number(s.startTime) + " (selected: " + selected.front().name + " .. " +
                          selected.back().name + ")");
-    if (s.wave.crest == SolitaryWaveModel::Crest::table)
-        for (const TimeDirectory& t : times) {
-            const double first = s.wave.crestTable.front().first, last = s.wave.crestTable.back().first;
-            if ((t.value < first && !sameTime(t.value, first)) || (t.value > last && !sameTime(t.value, last)))
-                throw FatalError(where(s.dictPath, s.crestLine) + "keyword 'crest': the table covers times " +
-                                 number(first) + " .. " + number(last) + ", not the compared time " + t.name);
-        }
+    kind.checkTimes(times);
     // plotTimes must be times the comparison can reach; those outside a -time selection are not plotted.
     auto at = [](const std::vector<TimeDirectory>& list, double value) {
         return std::find_if(list.begin(), list.end(), [&](const TimeDirectory& t) { return sameTime(t.value, value); });
@@ -191,53 +246,44 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     SurfaceErrorSummary summary;
     summary.outputDir = caseDir + "/postProcessing/sphError";
     fs::create_directories(summary.outputDir);
-    const bool fitCrest = s.wave.crest == SolitaryWaveModel::Crest::fit;
     std::ostringstream csv;
-    csv << "time,error_percent,samples,amplitude,crest,amplitude_source,crest_source\n";
+    csv << "time,error_percent,samples";
+    for (const std::string& column : kind.columns) csv << "," << column;
+    csv << "\n";
     std::vector<PlotFigure> figures;
     for (const TimeDirectory& t : times) {
         std::vector<ElevationSample> samples = surfaceSamples(caseDir, t, s);
         if (samples.empty())
             throw FatalError("time " + t.name + ": no surface samples in the window (" + number(s.window[0]) + " " +
                              number(s.window[1]) + ") of " + s.dictPath);
+        const TimeComparison c = kind.compare(t, std::move(samples));
+        std::vector<double> detected;
+        for (const ElevationSample& e : c.samples) detected.push_back(e.eta);
         SurfaceErrorRow row;
         row.time = t.value;
-        row.wave = fitSolitaryWave(s.wave, t.value, samples);
-        if (s.crestWindow > 0) {
-            const double halfWidth = s.crestWindow / row.wave.inverseLength();
-            samples.erase(std::remove_if(samples.begin(), samples.end(),
-                                         [&](const ElevationSample& e) { return std::abs(e.x - row.wave.crest) > halfWidth; }),
-                          samples.end());
-            if (samples.empty()) throw FatalError("time " + t.name + ": no surface samples within crestWindow of the crest");
-        }
-        row.samples = samples.size();
-        std::vector<double> analytic, detected;
-        for (const ElevationSample& e : samples) {
-            analytic.push_back(row.wave.elevation(e.x));
-            detected.push_back(e.eta);
-        }
-        row.error = relativeError(analytic, detected);
+        row.samples = c.samples.size();
+        row.error = relativeError(c.solution, detected);
         summary.rows.push_back(row);
-        csv << t.name << "," << number(row.error) << "," << row.samples << "," << number(row.wave.amplitude) << ","
-            << number(row.wave.crest) << "," << source(s.wave.fitAmplitude) << "," << source(fitCrest) << "\n";
-        log << "Time = " << t.name << "  error " << number(row.error) << " %  (" << row.samples << " samples, a = "
-            << number(row.wave.amplitude) << " " << source(s.wave.fitAmplitude) << ", x_c = " << number(row.wave.crest)
-            << " " << source(fitCrest) << ")\n";
+        csv << t.name << "," << number(row.error) << "," << row.samples;
+        for (const std::string& value : c.columns) csv << "," << value;
+        csv << "\n";
+        log << "Time = " << t.name << "  error " << number(row.error) << " %  (" << row.samples << " samples, "
+            << c.description << ")\n";
 
         if (std::none_of(plotted.begin(), plotted.end(), [&](const TimeDirectory& p) { return p.name == t.name; }))
             continue;
         std::ostringstream profile;
-        profile << "x,detected_elevation,analytic_elevation\n";
-        for (std::size_t i = 0; i < samples.size(); ++i)
-            profile << number(samples[i].x) << "," << number(detected[i]) << "," << number(analytic[i]) << "\n";
+        profile << "x,detected_elevation," << kind.profileColumn << "\n";
+        for (std::size_t i = 0; i < c.samples.size(); ++i)
+            profile << number(c.samples[i].x) << "," << number(detected[i]) << "," << number(c.solution[i]) << "\n";
         const std::string base = summary.outputDir + "/profile_" + t.name;
         writeText(base + ".csv", profile.str());
         figures.push_back({base + ".png",
-                           "t = " + t.name + " s: error " + number(std::round(row.error * 100) / 100) + " %, a = " +
-                               number(row.wave.amplitude) + " m, x_c = " + number(row.wave.crest) + " m",
+                           "t = " + t.name + " s: error " + number(std::round(row.error * 100) / 100) + " %, " +
+                               c.description,
                            "x [m]",
                            "elevation above still water [m]",
-                           {{base + ".csv", 1, 3, "analytic (seed Eq. 13)", "lines lw 2 lc rgb 'black'"},
+                           {{base + ".csv", 1, 3, kind.curveTitle, "lines lw 2 lc rgb 'black'"},
                             {base + ".csv", 1, 2, "detected free surface", "points pt 7 ps 0.5 lc rgb 'blue'"}}});
     }
     double sum = 0;

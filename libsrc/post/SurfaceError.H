@@ -1,7 +1,7 @@
-// sphError: the detected free surface (sphSurface's output) against an analytic solution named in
+// sphError: the detected free surface (sphSurface's output) against a solution named in
 // system/sphErrorDict, by the relative error of seed Eq. 15,
 //     eps = sum_i |y_i - y'_i| / sum_i |y_i| x 100 %,
-// y_i the analytic and y'_i the detected height at sample i. Heights are ELEVATIONS above still water
+// y_i the solution's and y'_i the detected height at sample i. Heights are ELEVATIONS above still water
 // (eta = y - d), as the seed's Figure 10 compares them.
 //
 // solution solitaryWave (2D only): seed Eq. 13 (SolitaryWave.H). The samples at each time are, by
@@ -13,10 +13,26 @@
 // inside window (xMin xMax), eta = y + heightOffset - depth (heightOffset lets the surface sit e.g.
 // dp/2 above the particle centres; 0 compares the centres). Times before startTime are skipped.
 //
-// Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, a, x_c, how each was
-// obtained), profile_<time>.csv (x, detected, analytic) for plotTimes, and with writePlots on (the
-// default) error.png, profile_<time>.png and the gnuplot script plots.gp.
+// solution referenceRun (2D only): another run of the same case, a finer one, at the same times: the
+// convergence of the profiles, where Eq. 13 does not hold yet (the wave is still forming). In
+// referenceRunCoeffs:
+//     case         the reference case folder (a relative path is relative to this case folder); it
+//                  must hold sphSurface output at every compared time
+//     window, startTime, surface   as in solitaryWaveCoeffs, for both runs (no heightOffset: an offset
+//                  common to both runs would only shift the reference's elevations)
+//     crestWindow  optional, as in solitaryWaveCoeffs, with x_c and k of a solitary wave fitted to the
+//                  REFERENCE's samples (the same body of the wave for every run compared with it)
+// y_i is the reference's elevation at this run's sample x_i: the reference's samples (same surface,
+// same window) binned by the reference's dp, the highest per bin, linear between the bin centres;
+// samples outside the first and last centre are dropped. Each run's elevations are measured from its
+// own still-water level (constant/particleProperties), as depth case does.
+//
+// Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, then the solution's
+// columns: a, x_c and how each was obtained, or the reference case), profile_<time>.csv (x, detected,
+// solution) for plotTimes, and with writePlots on (the default) error.png, profile_<time>.png and the
+// gnuplot script plots.gp.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 #include "caseio/TimeDirectories.H"
@@ -28,10 +44,21 @@ namespace sph {
 // different lengths, are an error.
 double relativeError(const std::vector<double>& analytic, const std::vector<double>& detected);
 
+// The run that solution referenceRun compares with.
+struct ReferenceCase {
+    std::string folder;           // resolved from this case folder
+    std::string name;             // as referenceRunCoeffs.case gives it (error.csv, log, plots)
+    double dp = 0;                // its bin width
+    double stillWaterLevel = 0;   // its elevations are measured from it
+    int line = 0;                 // of the keyword case, for messages about its output
+};
+
 struct SurfaceErrorSettings {
     std::string dictPath;
-    std::string solution;                 // solitaryWave
+    std::string solution;                 // solitaryWave | referenceRun
+    // solitaryWave: the solution; referenceRun: the wave fitted to the reference for crestWindow.
     SolitaryWaveModel wave;
+    ReferenceCase reference;              // referenceRun only
     std::string surface = "particles";    // particles | elevation
     double heightOffset = 0;
     double stillWaterLevel = 0;           // height of the still water (elevations are measured from it)
@@ -51,7 +78,6 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir);
 struct SurfaceErrorRow {
     double time = 0, error = 0;
     std::size_t samples = 0;
-    SolitaryWave wave;
 };
 
 struct SurfaceErrorSummary {
@@ -63,6 +89,31 @@ struct SurfaceErrorSummary {
 // The elevation samples of one time inside the window, from sphSurface's files.
 std::vector<ElevationSample> surfaceSamples(const std::string& caseDir, const TimeDirectory& time,
                                             const SurfaceErrorSettings& settings);
+
+// Keeps the samples within crestWindow / k of the wave's crest; none left is an error naming the time.
+void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wave, double crestWindow,
+                   const TimeDirectory& time);
+
+// One time of a comparison: the detected samples Eq. 15 runs over and the solution's elevation at
+// each, with the solution's values for its error.csv columns and a description for the log line and
+// the profile plot's title.
+struct TimeComparison {
+    std::vector<ElevationSample> samples;
+    std::vector<double> solution;
+    std::vector<std::string> columns;
+    std::string description;
+};
+
+// What one kind of solution brings to the comparison loop that every kind shares.
+struct SolutionKind {
+    std::vector<std::string> columns;   // its error.csv columns after time, error_percent, samples
+    std::string profileColumn;          // its column of profile_<time>.csv
+    std::string curveTitle;             // its curve in the profile plots
+    // Throws, before anything is written, when a compared time cannot be compared.
+    std::function<void(const std::vector<TimeDirectory>&)> checkTimes;
+    // One time: this run's samples in the window (never empty) against the solution.
+    std::function<TimeComparison(const TimeDirectory&, std::vector<ElevationSample>)> compare;
+};
 
 // Compares every selected time at or after startTime (none left is an error), writes the files, and
 // prints one line per time to `log`.
