@@ -109,11 +109,13 @@ public:
         clearFluid(local);
         appendLocal(local);
         agreeOnSetup([&] { engine.upload(local); });
-        engine.setDecomposed([](double& maxSignal, double& maxAcceleration) {
+        engine.setDecomposed([this](double& maxSignal, double& maxAcceleration) {
+            const auto start = std::chrono::steady_clock::now();
             double m[2] = {maxSignal, maxAcceleration};
             MPI_Allreduce(MPI_IN_PLACE, m, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
             maxSignal = m[0];
             maxAcceleration = m[1];
+            waitSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         });
     }
 
@@ -159,11 +161,12 @@ public:
     }
 
     // The load of every rank, gathered to the master: fluid particles at the start and end, mean
-    // ghosts, seconds in the steps and in the exchanges. Imbalance = slowest / mean step time.
+    // ghosts, seconds computing (the steps less the wait for the dt reduction inside them) and in the
+    // exchanges (with the wait for the neighbours). Imbalance = slowest / mean compute time.
     void summary(std::ostream& log, double stepSeconds) const override {
         const double mine[5] = {double(startCount_), double(owned_.fluidCount()),
-                                exchanges_ ? double(ghostSum_) / exchanges_ : double(ghostSum_), stepSeconds,
-                                exchangeSeconds_};
+                                exchanges_ ? double(ghostSum_) / exchanges_ : double(ghostSum_),
+                                stepSeconds - waitSeconds_, exchangeSeconds_};
         std::vector<double> all(5 * size_);
         MPI_Gather(mine, 5, MPI_DOUBLE, all.data(), 5, MPI_DOUBLE, 0, MPI_COMM_WORLD);
         if (!master()) return;
@@ -173,12 +176,12 @@ public:
             sum += all[5 * r + 3];
         }
         log << "Load balance (" << size_ << " ranks):\n"
-            << "  rank  fluid at start  fluid at end  ghosts (mean)  step [s]  exchange [s]\n";
+            << "  rank  fluid at start  fluid at end  ghosts (mean)  compute [s]  exchange [s]\n";
         for (int r = 0; r < size_; ++r)
             log << std::setw(6) << r << std::setw(16) << std::lround(all[5 * r]) << std::setw(14) << std::lround(all[5 * r + 1])
-                << std::setw(15) << std::lround(all[5 * r + 2]) << std::setw(10) << std::fixed << std::setprecision(2)
+                << std::setw(15) << std::lround(all[5 * r + 2]) << std::setw(13) << std::fixed << std::setprecision(2)
                 << all[5 * r + 3] << std::setw(14) << all[5 * r + 4] << std::defaultfloat << std::setprecision(6) << "\n";
-        log << "  imbalance (slowest / mean step time) " << std::setprecision(3) << slowest / std::max(1e-12, sum / size_)
+        log << "  imbalance (slowest / mean compute time) " << std::setprecision(3) << slowest / std::max(1e-12, sum / size_)
             << std::setprecision(6) << "\n";
     }
 
@@ -268,7 +271,7 @@ private:
     double halo_ = 0;
     CaseState owned_;
     std::size_t startCount_ = 0, ghostSum_ = 0, exchanges_ = 0;
-    double exchangeSeconds_ = 0;
+    double exchangeSeconds_ = 0, waitSeconds_ = 0;
 };
 
 } // namespace
