@@ -72,7 +72,13 @@ public:
     SlabPartition() {
         MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
         MPI_Comm_size(MPI_COMM_WORLD, &size_);
+        MPI_Comm host;
+        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &host);
+        MPI_Comm_rank(host, &localRank_);
+        MPI_Comm_free(&host);
     }
+
+    int localRank() const override { return localRank_; }
 
     bool master() const override { return rank_ == 0; }
 
@@ -266,7 +272,7 @@ private:
         return sorted;
     }
 
-    int rank_ = 0, size_ = 1;
+    int rank_ = 0, size_ = 1, localRank_ = 0;
     SlabDecomposition slabs_;
     double halo_ = 0;
     CaseState owned_;

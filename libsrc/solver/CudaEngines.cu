@@ -19,9 +19,17 @@ int cudaDeviceCount() {
     return count;
 }
 
+void useCudaDevice(int index) {
+    if (cudaSetDevice(index) != cudaSuccess)
+        throw FatalError("backend cuda: cannot use device " + std::to_string(index) + ": " +
+                         cudaGetErrorString(cudaGetLastError()));
+}
+
 std::string cudaDeviceName() {
+    int device = 0;
+    cudaGetDevice(&device);
     cudaDeviceProp prop{};
-    if (cudaGetDeviceProperties(&prop, 0) != cudaSuccess) return "unknown device";
+    if (cudaGetDeviceProperties(&prop, device) != cudaSuccess) return "unknown device";
     return std::string(prop.name) + ", " + std::to_string(prop.multiProcessorCount) + " SMs, " +
            std::to_string(prop.totalGlobalMem >> 20) + " MiB";
 }

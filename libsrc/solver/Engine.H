@@ -50,6 +50,8 @@ std::unique_ptr<Engine> makeHostEngine(int precisionBytes, const PhysicsParamete
 std::unique_ptr<Engine> makeCudaEngine(int precisionBytes, const PhysicsParameters& parameters);
 // Number of CUDA devices usable now (0 without CUDA support or without a device).
 int cudaDeviceCount();
-std::string cudaDeviceName();
+// Makes device `index` current for this process (a decomposed run: one device per rank on a host).
+void useCudaDevice(int index);
+std::string cudaDeviceName();   // the current device
 
 } // namespace sph

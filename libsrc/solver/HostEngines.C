@@ -18,6 +18,7 @@ std::unique_ptr<Engine> makeCudaEngine(int, const PhysicsParameters&) {
     throw FatalError("backend cuda: this build has no CUDA support (nvcc was not found at configure time)");
 }
 int cudaDeviceCount() { return 0; }
+void useCudaDevice(int) {}
 std::string cudaDeviceName() { return ""; }
 #endif
 

@@ -18,6 +18,8 @@ public:
     virtual ~Partition() = default;
     // The rank that prints the log (every rank prints its own errors).
     virtual bool master() const { return true; }
+    // This process's index among those on its host (a decomposed run takes device localRank % devices).
+    virtual int localRank() const { return 0; }
     // Where this rank's time directories are: the case, or its processor<N> folder.
     virtual std::string timeRoot(const std::string& caseDir) const { return caseDir; }
     // Reads what the partition needs of the case (a decomposed run: processor<rank>/constant/decomposition).

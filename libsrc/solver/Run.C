@@ -153,6 +153,7 @@ int runSolve(const SolveOptions& o) {
             backend = cudaDeviceCount() > 0 ? Backend::cuda : Backend::cpu;
             why = backend == Backend::cuda ? "auto: CUDA device found" : "auto: no CUDA device found";
         }
+        if (backend == Backend::cuda) useCudaDevice(partition->localRank() % cudaDeviceCount());
         engine = makeEngine(backend, control.precisionBytes, params);
     });
     if (partition->master()) banner(o, caseDir);
