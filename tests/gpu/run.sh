@@ -3,7 +3,7 @@
 #   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
 #   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
 #   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
-#   quick: tests and a small benchmark (about 30 s); medium: tests, benchmark, variants, float full
+#   quick: tests, a small benchmark and the float full runs (about 1 min); medium: tests, benchmark, variants, float full
 #   runs, the GPU Pareto front (about 4 min); full: all of it (about 7 min); stress: runStress full.
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried.
 set -u -o pipefail
@@ -37,11 +37,30 @@ sr=tutorials/scottRussellWave2D
 db=tutorials/damBreak3D
 # -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
 srDp=0.0233,0.0158,0.0117,0.0062
+# Full tutorial runs on the GPU in the given precisions (the issue's target: each under a minute).
+fullRuns() {
+  say "full runs on the GPU"
+  for precision in "$@"; do
+    for c in scottRussellWave2D:0.0062 damBreak3D:0.0134; do
+      name=${c%%:*}; dp=${c##*:}
+      run=/tmp/full_${name}_$precision
+      rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
+      sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
+      "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
+      start=$(date +%s%N)
+      timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+      end=$(date +%s%N)
+      echo "full run $name $precision dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+      grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
+    done
+  done
+}
 if [ "$mode" = quick ]; then
   say "benchmark (quick)"
   bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
   bench -case $db -dp 0.0134,0.00423 -backend cuda -steps 200
   bench -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 200
+  fullRuns float
   exit 0
 fi
 
@@ -53,23 +72,9 @@ say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop
 timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,8,16,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
-say "full runs on the GPU"
 precisions="float double"
 [ "$mode" = medium ] && precisions=float
-for precision in $precisions; do
-  for c in scottRussellWave2D:0.0062 damBreak3D:0.0134; do
-    name=${c%%:*}; dp=${c##*:}
-    run=/tmp/full_${name}_$precision
-    rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
-    sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
-    "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
-    start=$(date +%s%N)
-    timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
-    end=$(date +%s%N)
-    echo "full run $name $precision dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
-    grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
-  done
-done
+fullRuns $precisions
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
 for name in scottRussellWave2D damBreak3D; do
   [ "$mode" = medium ] && break
