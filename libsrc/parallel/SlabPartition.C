@@ -109,6 +109,14 @@ public:
     }
 
     void load(Engine& engine, const CaseState& owned) override {
+        // -latestTime picks each processor folder's own latest time: they must be the same one.
+        double range[2] = {owned.time, -owned.time};
+        MPI_Allreduce(MPI_IN_PLACE, range, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        agreeOnSetup([&] {
+            if (range[0] != -range[1])
+                throw FatalError("the processor folders start from different times (" + timeName(-range[1]) + " to " +
+                                 timeName(range[0]) + "): remove the later ones or start with -time");
+        });
         owned_ = owned;
         startCount_ = owned.fluidCount();
         CaseState local = owned_;

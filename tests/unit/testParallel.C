@@ -129,3 +129,30 @@ TEST(Parallel, BadInputIsRejectedAndLeavesResultsUntouched) {
     expectRejected(runApp("sphReconstruct", "-case " + dir), {"processor1", "time 0"});
     EXPECT_EQ(resultsDigest(dir), withoutPart);
 }
+
+// A decomposed run stopped at a write time and restarted with -latestTime ends where the
+// uninterrupted one does, bit for bit; processor folders at different latest times are rejected.
+TEST(Parallel, RestartEqualsUninterruptedRun) {
+    if (!mpiAvailable()) GTEST_SKIP() << "no mpirun or no MPI build";
+    TempDir tmp("parallelRestart");
+    const std::string whole = tmp.path + "/whole", split = tmp.path + "/split";
+    makeScottRussell(whole);
+    decompose(whole, "numberOfSubdomains 2;\nmethod slabs;\n");
+    fs::copy(whole, split, fs::copy_options::recursive);
+    ASSERT_EQ(runMpi(2, "sphSolve", "-parallel -case " + whole).exitCode, 0);
+    setEntry(split + "/system/controlDict", "endTime", "0.05");
+    ASSERT_EQ(runMpi(2, "sphSolve", "-parallel -case " + split).exitCode, 0);
+    setEntry(split + "/system/controlDict", "endTime", "0.1");
+    const RunResult restarted = runMpi(2, "sphSolve", "-parallel -latestTime -case " + split);
+    ASSERT_EQ(restarted.exitCode, 0) << restarted.output;
+    for (int k = 0; k < 2; ++k) {
+        const std::string part = "/processor" + std::to_string(k) + "/0.1/" + sph::stateFileName;
+        const sph::CaseState a = sph::readStateFile(whole + part), b = sph::readStateFile(split + part);
+        const Difference d = largestDifference(a, b);
+        EXPECT_EQ(d.position, 0) << "processor" << k;
+        EXPECT_EQ(d.velocity, 0) << "processor" << k;
+        EXPECT_EQ(d.density, 0) << "processor" << k;
+    }
+    fs::remove_all(split + "/processor1/0.1");
+    expectRejected(runMpi(2, "sphSolve", "-parallel -latestTime -case " + split), {"different times", "0.05", "0.1"});
+}
