@@ -194,7 +194,7 @@ PhysicsParameters readPhysics(const std::string& caseDir) {
     return p;
 }
 
-ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p) {
+ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bool withSolids) {
     const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
     const double g = p.gravityMagnitude();
     double up[3] = {0, 0, 0};
@@ -202,7 +202,7 @@ ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p) {
     ParticleSnapshot snap;
     snap.dimension = s.dimension;
     snap.time = s.time;
-    const std::size_t nf = s.fluidCount(), ns = s.solidCount();
+    const std::size_t nf = s.fluidCount(), ns = withSolids ? s.solidCount() : 0;
     snap.position.reserve(3 * (nf + ns));
     for (std::size_t i = 0; i < nf; ++i) {
         for (int d = 0; d < 3; ++d) {

@@ -34,8 +34,9 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
 PhysicsParameters readPhysics(const std::string& caseDir);
 
 // The particles as an output file shows them: pressure from the equation of state, solids at their
-// current position (bodies displaced), solid velocity from the body motion.
-ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p);
+// current position (bodies displaced), solid velocity from the body motion. withSolids false: the fluid
+// only (a decomposed run's processor<k>/ for k > 0, so ParaView does not show the walls once a part).
+ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bool withSolids = true);
 
 // A list of exactly `dimension` numbers, padded to 3 with zeros.
 void readPoint(const Dictionary& dict, const std::string& key, int dimension, double out[3]);

@@ -49,9 +49,9 @@ std::string number(double v) {
     return o.str();
 }
 
-// Writes a state and its .vtp into <root>/<time>/ atomically.
-void writeState(const std::string& root, const CaseState& s, const PhysicsParameters& p) {
-    const ParticleSnapshot snapshot = makeSnapshot(s, p);
+// Writes a state and its .vtp (with the walls and bodies or without) into <root>/<time>/ atomically.
+void writeState(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids) {
+    const ParticleSnapshot snapshot = makeSnapshot(s, p, withSolids);
     writeTimeDirectory(root, timeName(s.time), [&](const std::string& dir) {
         writeStateFile(dir + "/" + stateFileName, s);
         writeVtp(dir + "/" + vtkFileName, snapshot);
@@ -196,7 +196,7 @@ void decomposeCase(const std::string& caseDir, const TimeDirectory& time, bool f
         const CaseState part = ownedPart(whole, d, k);
         total += part.fluidCount();
         writeDecomposition(staging, k, d);
-        writeState(processorDir(staging, k), part, p);
+        writeState(processorDir(staging, k), part, p, k == 0);
         writeSeries(processorDir(staging, k));
         log << "processor" << k << ": x in [" << d.lower(k) << ", " << d.upper(k) << "), " << part.fluidCount()
             << " fluid particles\n";
@@ -226,7 +226,7 @@ void reconstructCase(const std::string& caseDir, const std::vector<TimeDirectory
         std::vector<CaseState> parts;
         for (int k = 0; k < n; ++k) parts.push_back(readStateFile(processorDir(caseDir, k) + "/" + t.name + "/" + stateFileName));
         const CaseState all = joined(parts);
-        writeState(caseDir, all, p);
+        writeState(caseDir, all, p, true);
         log << "Time = " << t.name << ": " << all.fluidCount() << " fluid particles from " << n << " processors\n";
     }
     writeSeries(caseDir);

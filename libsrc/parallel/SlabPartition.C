@@ -80,6 +80,8 @@ public:
 
     int localRank() const override { return localRank_; }
 
+    bool showsSolids() const override { return rank_ == 0; }
+
     bool master() const override { return rank_ == 0; }
 
     std::string timeRoot(const std::string& caseDir) const override { return processorDir(caseDir, rank_); }

@@ -20,6 +20,8 @@ public:
     virtual bool master() const { return true; }
     // This process's index among those on its host (a decomposed run takes device localRank % devices).
     virtual int localRank() const { return 0; }
+    // Whether this rank's .vtp files show the walls and bodies (every rank holds them; one shows them).
+    virtual bool showsSolids() const { return true; }
     // Where this rank's time directories are: the case, or its processor<N> folder.
     virtual std::string timeRoot(const std::string& caseDir) const { return caseDir; }
     // Reads what the partition needs of the case (a decomposed run: processor<rank>/constant/decomposition).

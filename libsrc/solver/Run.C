@@ -61,8 +61,8 @@ TimeDirectory startDirectory(const std::string& caseDir, const SolveOptions& o, 
                      timeName(c.startTime) + " (startFrom startTime)");
 }
 
-void writeTime(const std::string& caseDir, const CaseState& state, const PhysicsParameters& p) {
-    const ParticleSnapshot snapshot = makeSnapshot(state, p);
+void writeTime(const std::string& caseDir, const CaseState& state, const PhysicsParameters& p, bool withSolids) {
+    const ParticleSnapshot snapshot = makeSnapshot(state, p, withSolids);
     writeTimeDirectory(caseDir, timeName(state.time), [&](const std::string& dir) {
         writeStateFile(dir + "/" + stateFileName, state);
         writeVtp(dir + "/" + vtkFileName, snapshot);
@@ -232,7 +232,7 @@ int runSolve(const SolveOptions& o) {
                           : diagnoseGuard(state, params, control.densityBand, engine->particlesBehindWalls());
             engine->restorePreviousStep();
             partition->owned(*engine, state);
-            writeTime(root, state, params);
+            writeTime(root, state, params, partition->showsSolids());
             partition->written(caseDir);
             if (localGuard || (collapsed && partition->master()))
                 std::cerr << "\n" << fatalPrefix() << "\nguard failed at step " << state.step + 1 << " (Time = "
@@ -244,7 +244,7 @@ int runSolve(const SolveOptions& o) {
         partition->exchange(*engine);
         if (engine->time() == nextWrite || flags[1]) {
             partition->owned(*engine, state);
-            writeTime(root, state, params);
+            writeTime(root, state, params, partition->showsSolids());
             partition->written(caseDir);
             report(true);
         } else if (flags[2]) {

@@ -8,6 +8,7 @@
 #include "TestSupport.H"
 #include "caseio/StateFile.H"
 #include "parallel/SlabDecomposition.H"
+#include "vtkio/VtkWriter.H"
 
 namespace fs = std::filesystem;
 using namespace sphtest;
@@ -75,6 +76,13 @@ TEST(Parallel, DecomposedRunsMatchTheSerialRun) {
         const RunResult joined = runApp("sphReconstruct", "-case " + dir + " -latestTime");
         ASSERT_EQ(joined.exitCode, 0) << joined.output;
         result[ranks] = stateAt(dir, "0.1");
+        if (ranks == 2) {
+            // The walls are in every rank's state but only processor0's .vtp shows them.
+            const sph::CaseState part1 = sph::readStateFile(dir + "/processor1/0.1/" + sph::stateFileName);
+            EXPECT_EQ(sph::readVtp(dir + "/processor1/0.1/" + sph::vtkFileName).size(), part1.fluidCount());
+            EXPECT_EQ(sph::readVtp(dir + "/processor0/0.1/" + sph::vtkFileName).size(),
+                      sph::readStateFile(dir + "/processor0/0.1/" + sph::stateFileName).fluidCount() + part1.solidCount());
+        }
         if (ranks == 4) {
             // Particles crossed the cut through the box in both directions or one: owners changed.
             const sph::SlabDecomposition d = sph::readDecomposition(dir, 0);
