@@ -43,18 +43,32 @@ FieldError compare(const CaseState& a, const CaseState& b, const PhysicsParamete
     return e;
 }
 
-FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBytes, int steps) {
+// decomposed: the engine calls a decomposed run makes (parallel/SlabPartition.C) without MPI: the
+// fluid beyond mid-tank marked as ghosts (ids -(id + 1): left out of the maxima and the guards) and
+// the fluid replaced after every step by what was downloaded (replaceFluid).
+FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBytes, int steps, bool decomposed = false) {
     sphtest::TempDir dir("gpu_" + tutorial);
     sphtest::copyTutorial(tutorial, dir.path, 1, 1);
     MadeCase made = makeCase(dir.path, dp);
     readSchemes(dir.path, made.parameters);
+    if (decomposed) {
+        const double middle = 0.5 * (made.parameters.domainMin[0] + made.parameters.domainMax[0]);
+        for (std::size_t i = 0; i < made.state.fluidCount(); ++i)
+            if (made.state.position[0][i] > middle) made.state.fluidId[i] = -(made.state.fluidId[i] + 1);
+    }
     CaseState cpu = made.state, gpu = made.state;
     TimeStepControl control;
     control.maxDeltaT = 2e-5;  // the same dt on both sides (below the CFL limit), so trajectories compare
     for (auto [backend, state] : {std::pair{Backend::cpu, &cpu}, std::pair{Backend::cuda, &gpu}}) {
         auto engine = makeEngine(backend, precisionBytes, made.parameters);
         engine->upload(*state);
-        for (int n = 0; n < steps; ++n) engine->step(control, 1e30);
+        if (decomposed) engine->setDecomposed([](double&, double&) {});
+        for (int n = 0; n < steps; ++n) {
+            engine->step(control, 1e30);
+            if (!decomposed) continue;
+            engine->download(*state);
+            engine->replaceFluid(*state);
+        }
         engine->download(*state);
     }
     EXPECT_EQ(cpu.time, gpu.time);
@@ -99,6 +113,16 @@ TEST(GpuCompare, ScottRussellFloat) {
 TEST(GpuCompare, DamBreakFloat) {
     REQUIRE_GPU();
     expectClose("damBreak3D", 0.03, 4, 1e-5, 1e-2, 1e-5);
+}
+
+// The device side of a decomposed run: ghosts skipped in the maxima and the guards, the fluid replaced
+// every step. Same bounds as the plain double comparison.
+TEST(GpuEngine, DecomposedEngineCallsMatchTheCpu) {
+    REQUIRE_GPU();
+    const FieldError e = cpuAgainstGpu("scottRussellWave2D", 0.0233, 8, 200, true);
+    EXPECT_LT(e.position, 1e-10);
+    EXPECT_LT(e.velocity, 1e-10);
+    EXPECT_LT(e.density, 1e-10);
 }
 
 TEST(GpuEngine, RestartIsBitForBitOnTheDevice) {
