@@ -93,8 +93,11 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     dict.word("boundary", {"repulsive"});
     if (dict.found("repulsiveCoeffs")) {
         const Dictionary& coeffs = dict.subDict("repulsiveCoeffs");
-        coeffs.checkKeys({"coefficient"});
+        coeffs.checkKeys({"coefficient", "strength"});
         p.repulsionCoefficient = coeffs.positiveScalar("coefficient");
+        p.repulsionScale = coeffs.word("strength", {"soundSpeed", "hydrostatic"}, "soundSpeed");
+        if (p.repulsionScale == "hydrostatic" && !(p.gravityMagnitude() > 0))
+            coeffs.fail("strength", "hydrostatic scales the walls by g d, but there is no gravity (constant/fluidProperties)");
     }
     p.integrator = dict.word("integrator", {"rungeKutta2", "symplectic"});
     if (dict.found("neighbourSearch")) {

@@ -30,7 +30,7 @@ public:
         for (int d = 0; d < Dim; ++d) pair_.rhoGravityOverC2[d] = Real(p.rho0 * p.gravity[d] / (c0 * c0));
         const double g = p.gravityMagnitude();
         for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -p.gravity[d] / g : 0.0;
-        wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionCoefficient * c0 * c0 / p.h), Real(0.5 / p.h),
+        wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionStrength()), Real(0.5 / p.h),
                                          Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing), Real(1.0 / p.solidSpacing),
                                          Real(p.stillWaterLevel), Real(1.0 / p.stillWaterDepth), Real(20.0 / c0), {}};
         for (int d = 0; d < Dim; ++d) {

@@ -10,6 +10,11 @@ double PhysicsParameters::gravityMagnitude() const {
     return std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
 }
 
+double PhysicsParameters::repulsionStrength() const {
+    const double scale = repulsionScale == "hydrostatic" ? gravityMagnitude() * stillWaterDepth : soundSpeed() * soundSpeed();
+    return repulsionCoefficient * scale / h;
+}
+
 double TimeStepControl::choose(double h, double maxSignal, double maxAcceleration, double previous,
                                double untilWrite) const {
     double dt = maxDeltaT;

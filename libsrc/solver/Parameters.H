@@ -24,7 +24,9 @@ struct PhysicsParameters {
     std::string integrator = "rungeKutta2";  // rungeKutta2 | symplectic
     std::string densityDiffusion = "none";  // none | deltaSPH
     double delta = 0.1;
-    double repulsionCoefficient = 0.01;  // A = coefficient c0^2 / h
+    double repulsionCoefficient = 0.01;  // A = coefficient x scale / h, the scale by repulsionScale:
+    std::string repulsionScale = "soundSpeed";  // soundSpeed: c0^2 (Monaghan-Kos); hydrostatic: g d, the
+                                         // load the walls hold, so the walls do not stiffen with c0
     double solidSpacing = 0;             // boundary particle spacing (Monaghan-Kos db)
     double stillWaterLevel = 0;          // height of the initial free surface (Monaghan-Kos eps(z))
     double stillWaterDepth = 1;          // h0: initial depth of the fluid
@@ -37,6 +39,7 @@ struct PhysicsParameters {
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }
     double gravityMagnitude() const;
+    double repulsionStrength() const;   // A of the repulsive walls [m/s^2]
     bool diffusive() const { return densityDiffusion != "none" && delta > 0; }
 };
 

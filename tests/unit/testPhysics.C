@@ -6,6 +6,7 @@
 #include "interactions/Scheme.H"
 #include "kernels/CubicSpline.H"
 #include "kernels/WendlandC2.H"
+#include "solver/Parameters.H"
 
 using namespace sph;
 
@@ -144,4 +145,22 @@ TEST(FluidPair, LaminarViscosityOpposesRelativeMotionAndConservesMomentum) {
     Vec<double, 2> acc2 = Vec<double, 2>::zero();
     twice.accumulate(a, b, rab, dot(rab, rab), d, diffusion, acc2);
     EXPECT_NEAR(acc2[0], 2 * accA[0], 1e-12 * std::abs(accA[0]));
+}
+
+// strength hydrostatic: the walls' A is coefficient g d / h whatever c0; soundSpeed: coefficient c0^2 / h,
+// four times stiffer at twice c0 (what lifted the still water at c0 = 40, NOTES.md).
+TEST(Boundary, HydrostaticWallStrengthDoesNotDependOnSoundSpeed) {
+    sph::PhysicsParameters p;
+    p.h = 0.013;
+    p.gravity[1] = -9.81;
+    p.stillWaterDepth = 0.21;
+    p.repulsionCoefficient = 1;
+    auto strengthAt = [&](double c0, const std::string& scale) {
+        p.P0 = p.rho0 * c0 * c0 / p.gamma;
+        p.repulsionScale = scale;
+        return p.repulsionStrength();
+    };
+    EXPECT_DOUBLE_EQ(strengthAt(20, "hydrostatic"), strengthAt(40, "hydrostatic"));
+    EXPECT_NEAR(strengthAt(20, "hydrostatic"), 9.81 * 0.21 / 0.013, 1e-9);
+    EXPECT_NEAR(strengthAt(40, "soundSpeed") / strengthAt(20, "soundSpeed"), 4.0, 1e-12);
 }
