@@ -2,9 +2,12 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include "caseio/StateFile.H"
+#include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "dictionary/Dictionary.H"
 #include "eos/Tait.H"
+#include "vtkio/VtkWriter.H"
 
 namespace sph {
 
@@ -234,6 +237,14 @@ ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bo
         snap.id.push_back(s.solidId[k]);
     }
     return snap;
+}
+
+void writeParticleTime(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids) {
+    const ParticleSnapshot snapshot = makeSnapshot(s, p, withSolids);
+    writeTimeDirectory(root, timeName(s.time), [&](const std::string& dir) {
+        writeStateFile(dir + "/" + stateFileName, s);
+        writeVtp(dir + "/" + vtkFileName, snapshot);
+    });
 }
 
 } // namespace sph

@@ -38,6 +38,9 @@ PhysicsParameters readPhysics(const std::string& caseDir);
 // only (a decomposed run's processor<k>/ for k > 0, so ParaView does not show the walls once a part).
 ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bool withSolids = true);
 
+// Writes <root>/<time of s>/ atomically: the state file and its .vtp (withSolids as for makeSnapshot).
+void writeParticleTime(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids = true);
+
 // A list of exactly `dimension` numbers, padded to 3 with zeros.
 void readPoint(const Dictionary& dict, const std::string& key, int dimension, double out[3]);
 

@@ -31,4 +31,9 @@ struct CaseState {
     std::size_t solidCount() const { return solidBody.size(); }
 };
 
+// Keeps the fluid particles at `keep`, in that order (everything else of s unchanged).
+void keepFluid(CaseState& s, const std::vector<std::size_t>& keep);
+// Appends the fluid particles of `from` to those of `to`.
+void appendFluid(CaseState& to, const CaseState& from);
+
 } // namespace sph

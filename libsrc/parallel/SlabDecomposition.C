@@ -10,7 +10,6 @@
 #include "caseio/StateFile.H"
 #include "core/FatalError.H"
 #include "dictionary/Dictionary.H"
-#include "vtkio/VtkWriter.H"
 
 namespace fs = std::filesystem;
 
@@ -49,43 +48,24 @@ std::string number(double v) {
     return o.str();
 }
 
-// Writes a state and its .vtp (with the walls and bodies or without) into <root>/<time>/ atomically.
-void writeState(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids) {
-    const ParticleSnapshot snapshot = makeSnapshot(s, p, withSolids);
-    writeTimeDirectory(root, timeName(s.time), [&](const std::string& dir) {
-        writeStateFile(dir + "/" + stateFileName, s);
-        writeVtp(dir + "/" + vtkFileName, snapshot);
-    });
-}
-
-// The fluid of `s` at the given indices, with everything else of `s`.
-CaseState withFluid(const CaseState& s, const std::vector<std::size_t>& index) {
-    CaseState part = s;
-    for (int d = 0; d < 3; ++d) {
-        part.position[d].clear();
-        part.velocity[d].clear();
-        for (std::size_t i : index) {
-            if (!s.position[d].empty()) part.position[d].push_back(s.position[d][i]);
-            if (!s.velocity[d].empty()) part.velocity[d].push_back(s.velocity[d][i]);
-        }
-    }
-    part.density.clear();
-    part.fluidId.clear();
-    for (std::size_t i : index) {
-        part.density.push_back(s.density[i]);
-        part.fluidId.push_back(s.fluidId[i]);
-    }
-    return part;
-}
-
-std::vector<std::size_t> byId(const CaseState& s) {
-    std::vector<std::size_t> index(s.fluidCount());
-    std::iota(index.begin(), index.end(), std::size_t(0));
-    std::sort(index.begin(), index.end(), [&](std::size_t a, std::size_t b) { return s.fluidId[a] < s.fluidId[b]; });
-    return index;
-}
-
 } // namespace
+
+std::vector<std::size_t> inIdOrder(const CaseState& s, const std::vector<std::size_t>& index) {
+    std::vector<std::pair<int, std::size_t>> keyed;
+    keyed.reserve(index.size());
+    for (std::size_t i : index) keyed.push_back({globalId(s.fluidId[i]), i});
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::size_t> sorted;
+    sorted.reserve(keyed.size());
+    for (const auto& k : keyed) sorted.push_back(k.second);
+    return sorted;
+}
+
+std::vector<std::size_t> inIdOrder(const CaseState& s) {
+    std::vector<std::size_t> all(s.fluidCount());
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    return inIdOrder(s, all);
+}
 
 std::string processorDir(const std::string& caseDir, int k) { return caseDir + "/processor" + std::to_string(k); }
 
@@ -161,23 +141,18 @@ SlabDecomposition readDecomposition(const std::string& caseDir, int k) {
 
 CaseState ownedPart(const CaseState& whole, const SlabDecomposition& d, int k) {
     std::vector<std::size_t> index;
-    for (std::size_t i : byId(whole))
+    for (std::size_t i : inIdOrder(whole))
         if (d.owner(whole.position[0][i]) == k) index.push_back(i);
-    return withFluid(whole, index);
+    CaseState part = whole;
+    keepFluid(part, index);
+    return part;
 }
 
 CaseState joined(const std::vector<CaseState>& parts) {
     CaseState all = parts.front();
-    for (std::size_t k = 1; k < parts.size(); ++k) {
-        const CaseState& p = parts[k];
-        for (int d = 0; d < 3; ++d) {
-            all.position[d].insert(all.position[d].end(), p.position[d].begin(), p.position[d].end());
-            all.velocity[d].insert(all.velocity[d].end(), p.velocity[d].begin(), p.velocity[d].end());
-        }
-        all.density.insert(all.density.end(), p.density.begin(), p.density.end());
-        all.fluidId.insert(all.fluidId.end(), p.fluidId.begin(), p.fluidId.end());
-    }
-    return withFluid(all, byId(all));
+    for (std::size_t k = 1; k < parts.size(); ++k) appendFluid(all, parts[k]);
+    keepFluid(all, inIdOrder(all));
+    return all;
 }
 
 void decomposeCase(const std::string& caseDir, const TimeDirectory& time, bool force, std::ostream& log) {
@@ -196,7 +171,7 @@ void decomposeCase(const std::string& caseDir, const TimeDirectory& time, bool f
         const CaseState part = ownedPart(whole, d, k);
         total += part.fluidCount();
         writeDecomposition(staging, k, d);
-        writeState(processorDir(staging, k), part, p, k == 0);
+        writeParticleTime(processorDir(staging, k), part, p, k == 0);
         writeSeries(processorDir(staging, k));
         log << "processor" << k << ": x in [" << d.lower(k) << ", " << d.upper(k) << "), " << part.fluidCount()
             << " fluid particles\n";
@@ -207,9 +182,11 @@ void decomposeCase(const std::string& caseDir, const TimeDirectory& time, bool f
     fs::remove_all(staging);
 }
 
-void reconstructCase(const std::string& caseDir, const std::vector<TimeDirectory>& times, std::ostream& log) {
+void reconstructCase(const std::string& caseDir, const std::string& timeOption, bool latestTime, std::ostream& log) {
     const int n = processorCount(caseDir);
     if (n == 0) throw FatalError("case '" + caseDir + "' has no processor folders (run sphDecompose and sphSolve -parallel)");
+    const std::vector<TimeDirectory> times = selectTimes(processorDir(caseDir, 0), timeOption, latestTime);
+    log << n << " processors, " << times.size() << " time(s)\n";
     const SlabDecomposition d = readDecomposition(caseDir, 0);
     if (d.subdomains() != n)
         throw FatalError(where(decompositionPath(caseDir, 0), 0) + "the decomposition has " +
@@ -226,7 +203,7 @@ void reconstructCase(const std::string& caseDir, const std::vector<TimeDirectory
         std::vector<CaseState> parts;
         for (int k = 0; k < n; ++k) parts.push_back(readStateFile(processorDir(caseDir, k) + "/" + t.name + "/" + stateFileName));
         const CaseState all = joined(parts);
-        writeState(caseDir, all, p, true);
+        writeParticleTime(caseDir, all, p);
         log << "Time = " << t.name << ": " << all.fluidCount() << " fluid particles from " << n << " processors\n";
     }
     writeSeries(caseDir);

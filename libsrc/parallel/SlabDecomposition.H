@@ -39,6 +39,13 @@ std::string processorDir(const std::string& caseDir, int k);
 void writeDecomposition(const std::string& caseDir, int k, const SlabDecomposition& d);
 SlabDecomposition readDecomposition(const std::string& caseDir, int k);
 
+// A decomposed run's ghost (another rank's particle) carries the id -(id + 1); globalId undoes that.
+inline int ghostId(int id) { return -(id + 1); }
+inline int globalId(int id) { return id < 0 ? -(id + 1) : id; }
+// The fluid indices `index` of s sorted by global id.
+std::vector<std::size_t> inIdOrder(const CaseState& s, const std::vector<std::size_t>& index);
+std::vector<std::size_t> inIdOrder(const CaseState& s);   // every fluid particle
+
 // The part of a state slab k owns: its fluid (in id order) and all the solids and bodies.
 CaseState ownedPart(const CaseState& whole, const SlabDecomposition& d, int k);
 // The parts joined again, fluid in id order; the solids are taken from the first part.
@@ -47,9 +54,9 @@ CaseState joined(const std::vector<CaseState>& parts);
 // sphDecompose: writes processor<k>/<time>/ for every slab. Existing processor folders are an error
 // unless `force` (then they are replaced, after the new ones are complete).
 void decomposeCase(const std::string& caseDir, const TimeDirectory& time, bool force, std::ostream& log);
-// sphReconstruct: the selected times of processor0 (every processor folder must hold them) joined into
-// <case>/<time>/, written atomically.
-void reconstructCase(const std::string& caseDir, const std::vector<TimeDirectory>& times, std::ostream& log);
+// sphReconstruct: the times of processor0 that -time / -latestTime select (all when neither), which every
+// processor folder must hold, joined into <case>/<time>/, written atomically.
+void reconstructCase(const std::string& caseDir, const std::string& timeOption, bool latestTime, std::ostream& log);
 // How many processor<k> folders the case has (0, 1, ... contiguous).
 int processorCount(const std::string& caseDir);
 

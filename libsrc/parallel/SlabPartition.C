@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
-#include <numeric>
 #include "caseio/StateFile.H"
 #include "parallel/SlabDecomposition.H"
 #include "vtkio/VtkWriter.H"
@@ -16,9 +15,6 @@ namespace sph {
 namespace {
 
 bool failedTogether = false;   // the last error was agreed by every rank (no abort needed)
-
-int ghostId(int id) { return -(id + 1); }
-int globalId(int id) { return id < 0 ? -(id + 1) : id; }
 
 // Fluid records between ranks: x, u (Dim each), density, id, as doubles (ids are exact below 2^53).
 class FluidRecords {
@@ -48,24 +44,13 @@ private:
     int dim_;
 };
 
-// The fluid of s at `keep`, in that order (everything else of s unchanged).
-void keepFluid(CaseState& s, const std::vector<std::size_t>& keep) {
-    auto pick = [&](auto& v) {
-        if (v.empty()) return;
-        std::remove_reference_t<decltype(v)> out;
-        out.reserve(keep.size());
-        for (std::size_t i : keep) out.push_back(v[i]);
-        v.swap(out);
-    };
-    for (int d = 0; d < 3; ++d) {
-        pick(s.position[d]);
-        pick(s.velocity[d]);
-    }
-    pick(s.density);
-    pick(s.fluidId);
+// The indices of the particles this rank owns (not the ghosts).
+std::vector<std::size_t> ownedIndices(const CaseState& s) {
+    std::vector<std::size_t> owned;
+    for (std::size_t i = 0; i < s.fluidCount(); ++i)
+        if (s.fluidId[i] >= 0) owned.push_back(i);
+    return owned;
 }
-
-void clearFluid(CaseState& s) { keepFluid(s, {}); }
 
 class SlabPartition final : public Partition {
 public:
@@ -122,7 +107,7 @@ public:
         owned_ = owned;
         startCount_ = owned.fluidCount();
         CaseState local = owned_;
-        clearFluid(local);
+        keepFluid(local, {});
         appendLocal(local);
         agreeOnSetup([&] { engine.upload(local); });
         engine.setDecomposed([this](double& maxSignal, double& maxAcceleration) {
@@ -138,10 +123,7 @@ public:
     void exchange(Engine& engine) override {
         const auto start = std::chrono::steady_clock::now();
         engine.download(owned_);
-        std::vector<std::size_t> keep;
-        for (std::size_t i = 0; i < owned_.fluidCount(); ++i)
-            if (owned_.fluidId[i] >= 0) keep.push_back(i);
-        keepFluid(owned_, keep);
+        keepFluid(owned_, ownedIndices(owned_));
         migrate();
         CaseState local;
         local.dimension = owned_.dimension;
@@ -154,10 +136,7 @@ public:
     // In id order, as the processor folders store them.
     void owned(const Engine& engine, CaseState& state) const override {
         engine.download(state);
-        std::vector<std::size_t> keep;
-        for (std::size_t i = 0; i < state.fluidCount(); ++i)
-            if (state.fluidId[i] >= 0) keep.push_back(i);
-        keepFluid(state, inIdOrder(state.fluidId, keep));
+        keepFluid(state, inIdOrder(state, ownedIndices(state)));
     }
 
     void agree(int* flags, int count) const override {
@@ -245,7 +224,7 @@ private:
         shift(toLeft, left(), right()).appendTo(owned_);
     }
 
-    // local += the owned fluid and the ghosts from both neighbours, in global id order.
+    // local's fluid (empty before) := the owned fluid and the ghosts from both neighbours, in global id order.
     void appendLocal(CaseState& local) {
         const double lo = slabs_.lower(rank_), hi = slabs_.upper(rank_);
         FluidRecords toLeft(owned_.dimension), toRight(owned_.dimension);
@@ -254,32 +233,11 @@ private:
             if (x < lo + halo_) toLeft.add(owned_, i, true);
             if (x >= hi - halo_) toRight.add(owned_, i, true);
         }
-        CaseState fluid = owned_;
-        const FluidRecords fromLeft = shift(toRight, right(), left()), fromRight = shift(toLeft, left(), right());
-        fromLeft.appendTo(fluid);
-        fromRight.appendTo(fluid);
-        ghostSum_ += fluid.fluidCount() - owned_.fluidCount();
-        std::vector<std::size_t> all(fluid.fluidCount());
-        std::iota(all.begin(), all.end(), std::size_t(0));
-        keepFluid(fluid, inIdOrder(fluid.fluidId, all));
-        for (int d = 0; d < 3; ++d) {
-            local.position[d] = std::move(fluid.position[d]);
-            local.velocity[d] = std::move(fluid.velocity[d]);
-        }
-        local.density = std::move(fluid.density);
-        local.fluidId = std::move(fluid.fluidId);
-    }
-
-    // The indices sorted by global id (a ghost's id is -(id + 1)).
-    static std::vector<std::size_t> inIdOrder(const std::vector<int>& id, const std::vector<std::size_t>& index) {
-        std::vector<std::pair<int, std::size_t>> keyed;
-        keyed.reserve(index.size());
-        for (std::size_t i : index) keyed.push_back({globalId(id[i]), i});
-        std::sort(keyed.begin(), keyed.end());
-        std::vector<std::size_t> sorted;
-        sorted.reserve(keyed.size());
-        for (const auto& k : keyed) sorted.push_back(k.second);
-        return sorted;
+        appendFluid(local, owned_);
+        shift(toRight, right(), left()).appendTo(local);
+        shift(toLeft, left(), right()).appendTo(local);
+        ghostSum_ += local.fluidCount() - owned_.fluidCount();
+        keepFluid(local, inIdOrder(local));
     }
 
     int rank_ = 0, size_ = 1, localRank_ = 0;

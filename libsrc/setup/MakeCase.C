@@ -4,12 +4,10 @@
 #include <map>
 #include <array>
 #include "caseio/CaseSettings.H"
-#include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "dictionary/Dictionary.H"
 #include "eos/Tait.H"
-#include "vtkio/VtkWriter.H"
 
 namespace sph {
 
@@ -220,11 +218,7 @@ void writeInitialCase(const std::string& caseDir, const MadeCase& made) {
     PhysicsParameters p = made.parameters;
     readSchemes(caseDir, p);  // checked now, so a bad sphSchemes is reported before anything is written
     writeParticleProperties(caseDir, p, made.state);
-    const ParticleSnapshot snapshot = makeSnapshot(made.state, p);
-    writeTimeDirectory(caseDir, "0", [&](const std::string& dir) {
-        writeStateFile(dir + "/" + stateFileName, made.state);
-        writeVtp(dir + "/" + vtkFileName, snapshot);
-    });
+    writeParticleTime(caseDir, made.state, p);
     writeSeries(caseDir);
 }
 

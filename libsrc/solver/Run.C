@@ -17,7 +17,6 @@
 #include "solver/Engine.H"
 #include "solver/Partition.H"
 #include "parallel/SlabPartition.H"
-#include "vtkio/VtkWriter.H"
 
 namespace sph {
 
@@ -59,14 +58,6 @@ TimeDirectory startDirectory(const std::string& caseDir, const SolveOptions& o, 
         if (std::abs(t.value - c.startTime) <= 1e-12 * std::max(1.0, std::abs(c.startTime))) return t;
     throw FatalError(where(caseDir + "/system/controlDict", 0) + "keyword 'startTime': no time directory for " +
                      timeName(c.startTime) + " (startFrom startTime)");
-}
-
-void writeTime(const std::string& caseDir, const CaseState& state, const PhysicsParameters& p, bool withSolids) {
-    const ParticleSnapshot snapshot = makeSnapshot(state, p, withSolids);
-    writeTimeDirectory(caseDir, timeName(state.time), [&](const std::string& dir) {
-        writeStateFile(dir + "/" + stateFileName, state);
-        writeVtp(dir + "/" + vtkFileName, snapshot);
-    });
 }
 
 // Names the violated guard and the first offending particles (id, position, field and value).
@@ -232,7 +223,7 @@ int runSolve(const SolveOptions& o) {
                           : diagnoseGuard(state, params, control.densityBand, engine->particlesBehindWalls());
             engine->restorePreviousStep();
             partition->owned(*engine, state);
-            writeTime(root, state, params, partition->showsSolids());
+            writeParticleTime(root, state, params, partition->showsSolids());
             partition->written(caseDir);
             if (localGuard || (collapsed && partition->master()))
                 std::cerr << "\n" << fatalPrefix() << "\nguard failed at step " << state.step + 1 << " (Time = "
@@ -244,7 +235,7 @@ int runSolve(const SolveOptions& o) {
         partition->exchange(*engine);
         if (engine->time() == nextWrite || flags[1]) {
             partition->owned(*engine, state);
-            writeTime(root, state, params, partition->showsSolids());
+            writeParticleTime(root, state, params, partition->showsSolids());
             partition->written(caseDir);
             report(true);
         } else if (flags[2]) {

@@ -20,13 +20,8 @@ static int sphReconstruct(int argc, char** argv) {
     const sph::ArgList args(argc, argv, "Joins a decomposed run's processor<N>/ time directories into the case.",
                             sph::ArgList::timeOptions());
     const std::string caseDir = sph::checkCaseDir(args.caseDir());
-    if (sph::processorCount(caseDir) == 0)
-        throw sph::FatalError("case '" + caseDir + "' has no processor folders (run sphDecompose and sphSolve -parallel)");
-    const auto times = sph::selectTimes(sph::processorDir(caseDir, 0), args.found("time") ? args.value("time") : "",
-                                        args.found("latestTime"));
-    std::cout << "sphReconstruct: " << caseDir << ", " << sph::processorCount(caseDir) << " processors, "
-              << times.size() << " time(s)\n";
-    sph::reconstructCase(caseDir, times, std::cout);
+    std::cout << "sphReconstruct: " << caseDir << "\n";
+    sph::reconstructCase(caseDir, args.found("time") ? args.value("time") : "", args.found("latestTime"), std::cout);
     std::cout << "\nEnd\n";
     return 0;
 }
