@@ -2,13 +2,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numeric>
 #include <ostream>
 #include <sstream>
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
 #include "core/FatalError.H"
+#include "core/Text.H"
 #include "dictionary/Dictionary.H"
 
 namespace fs = std::filesystem;
@@ -39,13 +39,6 @@ std::vector<double> equalCountCuts(const CaseState& s, int n) {
         cuts.push_back(i == 0 ? x.front() : 0.5 * (x[i - 1] + x[i]));
     }
     return cuts;
-}
-
-std::string number(double v) {
-    std::ostringstream o;
-    o.precision(17);
-    o << v;
-    return o.str();
 }
 
 } // namespace
@@ -115,13 +108,11 @@ void writeDecomposition(const std::string& caseDir, int k, const SlabDecompositi
     o << Dictionary::header("processor" + std::to_string(k) + "/constant", "decomposition");
     o << "// Written by sphDecompose: slab " << k << " owns the fluid with cut[" << k - 1 << "] <= x < cut[" << k
       << "].\n\nsubdomain          " << k << ";\nnumberOfSubdomains " << d.subdomains() << ";\ncuts               (";
-    for (std::size_t c = 0; c < d.cuts.size(); ++c) o << (c ? " " : "") << number(d.cuts[c]);
+    for (std::size_t c = 0; c < d.cuts.size(); ++c) o << (c ? " " : "") << number(d.cuts[c], 17);
     o << ");\n";
     const std::string path = decompositionPath(caseDir, k);
     fs::create_directories(fs::path(path).parent_path());
-    std::ofstream out(path);
-    out << o.str();
-    if (!out.flush()) throw FatalError(where(path, 0) + "cannot write the decomposition");
+    writeTextFile(path, o.str());
 }
 
 SlabDecomposition readDecomposition(const std::string& caseDir, int k) {

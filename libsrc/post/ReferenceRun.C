@@ -1,9 +1,9 @@
 #include "post/ReferenceRun.H"
 #include <algorithm>
 #include <filesystem>
-#include <sstream>
 #include "caseio/CaseSettings.H"
 #include "core/FatalError.H"
+#include "core/Text.H"
 #include "dictionary/Dictionary.H"
 
 namespace fs = std::filesystem;
@@ -17,13 +17,6 @@ std::string resolvedFolder(const std::string& given, const std::string& caseDir)
     std::string folder = path.lexically_normal().string();
     while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
     return folder;
-}
-
-std::string number(double v) {
-    std::ostringstream s;
-    s.precision(8);
-    s << v;
-    return s.str();
 }
 
 // The reference's samples at one time; `s` holds the reference's still-water level (referenceRunSolution).

@@ -1,14 +1,13 @@
 #include "post/SurfaceError.H"
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 #include "caseio/CaseSettings.H"
 #include "core/FatalError.H"
+#include "core/Text.H"
 #include "dictionary/Dictionary.H"
 #include "post/Plot.H"
 #include "post/ReferenceRun.H"
@@ -67,22 +66,6 @@ void readCrest(const Dictionary& d, SolitaryWaveModel& m) {
             d.fail("crest", "the table's times must increase");
         m.crestTable.push_back({t, tokenNumber(row.items[1])});
     }
-}
-
-std::string number(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.8g", v);
-    return buffer;
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    {
-        std::ofstream out(path + ".tmp");
-        out << text;
-        out.close();
-        if (!out) throw FatalError(where(path, 0) + "cannot write");
-    }
-    fs::rename(path + ".tmp", path);
 }
 
 const char* source(bool fitted) { return fitted ? "fitted" : "given"; }
@@ -188,6 +171,22 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     return s;
 }
 
+std::string describe(const SurfaceErrorSettings& s) {
+    std::string line = "solution " + s.solution;
+    if (s.solution == "referenceRun")
+        line += " (case " + s.reference.name + ")";
+    else
+        line += ", amplitude " + std::string(s.wave.fitAmplitude ? "fitted" : "given") + ", crest " +
+                (s.wave.crest == SolitaryWaveModel::Crest::fit ? "fitted" : "given");
+    line += ", samples: " + s.surface;
+    if (s.solution == "solitaryWave") line += " + " + number(s.heightOffset) + " m";
+    line += " in x = [" + number(s.window[0]) + ", " + number(s.window[1]) + "]";
+    if (s.crestWindow > 0)
+        line += ", error within " + number(s.crestWindow) + "/k of the crest" +
+                (s.solution == "referenceRun" ? " (of a solitary wave fitted to the reference)" : "");
+    return line;
+}
+
 std::vector<ElevationSample> surfaceSamples(const std::string& caseDir, const TimeDirectory& time,
                                             const SurfaceErrorSettings& s) {
     const std::string dir = surfaceOutputDir(caseDir) + "/" + time.name + "/";
@@ -277,7 +276,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
         for (std::size_t i = 0; i < c.samples.size(); ++i)
             profile << number(c.samples[i].x) << "," << number(detected[i]) << "," << number(c.solution[i]) << "\n";
         const std::string base = summary.outputDir + "/profile_" + t.name;
-        writeText(base + ".csv", profile.str());
+        writeTextFile(base + ".csv", profile.str());
         figures.push_back({base + ".png",
                            "t = " + t.name + " s: error " + number(std::round(row.error * 100) / 100) + " %, " +
                                c.description,
@@ -290,7 +289,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     for (const SurfaceErrorRow& r : summary.rows) sum += r.error;
     summary.meanError = sum / summary.rows.size();
     const std::string errorCsv = summary.outputDir + "/error.csv";
-    writeText(errorCsv, csv.str());
+    writeTextFile(errorCsv, csv.str());
     if (s.writePlots) {
         figures.insert(figures.begin(),
                        {summary.outputDir + "/error.png",

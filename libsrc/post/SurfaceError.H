@@ -74,6 +74,9 @@ struct SurfaceErrorSettings {
 
 // system/sphErrorDict, checked against the case (a 2D-only solution in a 3D case is an error).
 SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir);
+// One line for the log: the solution and how it is sampled (the fitted or given amplitude and crest for
+// solitaryWave, the reference case for referenceRun).
+std::string describe(const SurfaceErrorSettings& settings);
 
 struct SurfaceErrorRow {
     double time = 0, error = 0;

@@ -1,7 +1,6 @@
 #include "post/SurfaceOutput.H"
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +9,7 @@
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
 #include "core/FatalError.H"
+#include "core/Text.H"
 #include "vtkio/VtkWriter.H"
 
 namespace fs = std::filesystem;
@@ -24,19 +24,6 @@ constexpr const char* elevationCsvName = "elevation.csv";
 
 std::string surfaceHeader(int dimension) {
     return dimension == 2 ? "x,y,nx,ny,lambda" : "x,y,z,nx,ny,nz,lambda";
-}
-
-std::string number(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.10g", v);
-    return buffer;
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path);
-    out << text;
-    out.close();
-    if (!out) throw FatalError(where(path, 0) + "cannot write");
 }
 
 // The rows of a CSV file written by this module: the header must match, every row must hold
@@ -119,21 +106,21 @@ SurfaceTimeSummary writeSurfaceTime(const std::string& caseDir, const TimeDirect
     std::ostringstream csv;
     csv << surfaceHeader(dim) << "\n";
     for (const SurfacePoint& q : points) {
-        for (int d = 0; d < dim; ++d) csv << number(q.x[d]) << ",";
-        for (int d = 0; d < dim; ++d) csv << number(q.normal[d]) << ",";
-        csv << number(q.lambda) << "\n";
+        for (int d = 0; d < dim; ++d) csv << number(q.x[d], 10) << ",";
+        for (int d = 0; d < dim; ++d) csv << number(q.normal[d], 10) << ",";
+        csv << number(q.lambda, 10) << "\n";
     }
     std::vector<ElevationPoint> profile;
     if (dim == 2) profile = elevationProfile(points, 0.0, settings.elevationBinWidth * p.dp);
     std::ostringstream elevation;
     elevation << "x,height\n";
-    for (const ElevationPoint& e : profile) elevation << number(e.x) << "," << number(e.height) << "\n";
+    for (const ElevationPoint& e : profile) elevation << number(e.x, 10) << "," << number(e.height, 10) << "\n";
 
     snap.extraScalars.emplace_back("freeSurface", std::vector<double>(f.surface.begin(), f.surface.end()));
     snap.extraScalars.emplace_back("lambda", f.lambda);
     writeTimeDirectory(surfaceOutputDir(caseDir), time.name, [&](const std::string& dir) {
-        writeText(dir + "/" + surfaceCsvName, csv.str());
-        if (dim == 2) writeText(dir + "/" + elevationCsvName, elevation.str());
+        writeTextFile(dir + "/" + surfaceCsvName, csv.str());
+        if (dim == 2) writeTextFile(dir + "/" + elevationCsvName, elevation.str());
         writeVtp(dir + "/" + surfaceVtpName, snap);
     });
     return {state.fluidCount(), f.surfaceCount, profile.size()};

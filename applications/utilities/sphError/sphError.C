@@ -17,6 +17,7 @@ Usage
 #include "caseio/ArgList.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
+#include "core/Text.H"
 #include "post/SurfaceError.H"
 
 static int sphError(int argc, char** argv) {
@@ -26,19 +27,12 @@ static int sphError(int argc, char** argv) {
     const std::string caseDir = sph::checkCaseDir(args.caseDir());
     const sph::SurfaceErrorSettings settings = sph::readSurfaceErrorSettings(caseDir);
     const auto times = sph::selectTimes(caseDir, args.found("time") ? args.value("time") : "", args.found("latestTime"));
-    std::cout << "sphError: " << caseDir << "\n  solution " << settings.solution << ", amplitude "
-              << (settings.wave.fitAmplitude ? "fitted" : "given") << ", crest "
-              << (settings.wave.crest == sph::SolitaryWaveModel::Crest::fit ? "fitted" : "given") << ", samples: "
-              << settings.surface << " + " << settings.heightOffset << " m in x = [" << settings.window[0] << ", "
-              << settings.window[1] << "]"
-              << (settings.crestWindow > 0 ? ", error within " + std::to_string(settings.crestWindow) + "/k of the crest"
-                                           : std::string())
-              << "\n\n";
+    std::cout << "sphError: " << caseDir << "\n  " << sph::describe(settings) << "\n\n";
     const sph::SurfaceErrorSummary s = sph::compareSurface(caseDir, times, settings, std::cout);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "\nMean relative error = " << s.meanError << " % over " << s.rows.size() << " times in ["
               << sph::timeName(s.rows.front().time) << ", " << sph::timeName(s.rows.back().time) << "]"
-              << (settings.crestWindow > 0 ? " (|x - x_c| <= " + std::to_string(settings.crestWindow) + "/k)" : std::string())
+              << (settings.crestWindow > 0 ? " (|x - x_c| <= " + sph::number(settings.crestWindow) + "/k)" : std::string())
               << "\n"
               << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "")
               << "\nExecutionTime = " << seconds << " s\n\nEnd\n";
