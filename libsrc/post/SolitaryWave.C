@@ -50,6 +50,45 @@ Eigen::VectorXd residuals(const SolitaryWave& w, const std::vector<ElevationSamp
     return r;
 }
 
+// Minimises f from the simplex (4 points in 3 parameters), which it leaves contracted around the minimum.
+template <class F>
+void nelderMead(const F& f, std::vector<Eigen::Vector3d>& simplex) {
+    std::vector<double> value(4);
+    for (int k = 0; k < 4; ++k) value[k] = f(simplex[k]);
+    for (int iteration = 0; iteration < 500; ++iteration) {
+        std::vector<int> order = {0, 1, 2, 3};
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return value[a] < value[b]; });
+        const int best = order[0], worst = order[3], second = order[2];
+        if (value[worst] - value[best] < 1e-9) break;
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 3; ++k) centroid += simplex[order[k]] / 3;
+        auto at = [&](double t) { return Eigen::Vector3d(centroid + t * (simplex[worst] - centroid)); };
+        const Eigen::Vector3d reflected = at(-1);
+        const double fr = f(reflected);
+        if (fr < value[best]) {
+            const Eigen::Vector3d expanded = at(-2);
+            const double fe = f(expanded);
+            simplex[worst] = fe < fr ? expanded : reflected;
+            value[worst] = std::min(fe, fr);
+        } else if (fr < value[second]) {
+            simplex[worst] = reflected;
+            value[worst] = fr;
+        } else {
+            const Eigen::Vector3d contracted = fr < value[worst] ? at(-0.5) : at(0.5);
+            const double fc = f(contracted);
+            if (fc < std::min(fr, value[worst])) {
+                simplex[worst] = contracted;
+                value[worst] = fc;
+            } else {
+                for (int k = 1; k < 4; ++k) {
+                    simplex[order[k]] = simplex[best] + 0.5 * (simplex[order[k]] - simplex[best]);
+                    value[order[k]] = f(simplex[order[k]]);
+                }
+            }
+        }
+    }
+}
+
 } // namespace
 
 SolitaryWave fitSolitaryWave(const SolitaryWaveModel& m, double t, const std::vector<ElevationSample>& samples) {
@@ -127,6 +166,36 @@ SolitaryWave fitSolitaryWave(const SolitaryWaveModel& m, double t, const std::ve
     if (!std::isfinite(w.amplitude) || !std::isfinite(w.crest) || !(w.amplitude > 0))
         throw FatalError("solitary wave at time " + timeName(t) + ": the fit did not converge");
     return w;
+}
+
+double sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSample>& samples) {
+    // p = (a, x_c, kappa); Eq. 15 of a sech^2 with those parameters against the samples.
+    auto error = [&](const Eigen::Vector3d& p) -> double {
+        if (!(p[0] > 0) || !(p[2] > 0)) return INFINITY;
+        double difference = 0, sum = 0;
+        for (const ElevationSample& e : samples) {
+            const double s = 1 / std::cosh(p[2] * (e.x - p[1]));
+            const double y = p[0] * s * s;
+            difference += std::abs(y - e.eta);
+            sum += y;
+        }
+        return 100 * difference / sum;
+    };
+    // Nelder-Mead with the standard coefficients (L1 is not smooth, so no gradient method), restarted
+    // around its best point with a smaller simplex: on a kinked surface one search stalls early.
+    Eigen::Vector3d best(start.amplitude, start.crest, start.inverseLength());
+    double bestValue = error(best);
+    for (double scale : {0.1, 0.03, 0.01}) {
+        std::vector<Eigen::Vector3d> simplex(4, best);
+        for (int k = 0; k < 3; ++k) simplex[k + 1][k] += scale * (k == 1 ? 2 / best[2] : best[k]);
+        nelderMead(error, simplex);
+        for (const Eigen::Vector3d& p : simplex)
+            if (error(p) < bestValue) {
+                best = p;
+                bestValue = error(p);
+            }
+    }
+    return bestValue;
 }
 
 } // namespace sph

@@ -40,4 +40,10 @@ struct SolitaryWaveModel {
 // FatalError when there are fewer samples than fitted parameters or the fit fails.
 SolitaryWave fitSolitaryWave(const SolitaryWaveModel& model, double t, const std::vector<ElevationSample>& samples);
 
+// The smallest seed Eq. 15 error [%] over these samples of any a sech^2(kappa (x - x_c)), with the amplitude a,
+// the width kappa and the crest x_c all free (Eq. 13 ties kappa to a and d), searched by Nelder-Mead from
+// `start`. What no solitary wave of Eq. 13's shape gets below: the part of the error that is the wave's
+// shape (asymmetry, a tail riding on it), not its height or speed.
+double sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSample>& samples);
+
 } // namespace sph

@@ -120,7 +120,7 @@ void readReferenceRunCoeffs(const Dictionary& c, const std::string& caseDir, con
 
 SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
     SolutionKind kind;
-    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source"};
+    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source", "sech2_floor_percent"};
     kind.profileColumn = "analytic_elevation";
     kind.curveTitle = "analytic (seed Eq. 13)";
     const SolitaryWaveModel model = s.wave;
@@ -137,12 +137,13 @@ SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
         if (crestWindow > 0) keepNearCrest(samples, wave, crestWindow, t);
         TimeComparison c;
         for (const ElevationSample& e : samples) c.solution.push_back(wave.elevation(e.x));
+        c.shapeFloor = sech2ShapeFloor(wave, samples);
         c.samples = std::move(samples);
         const char* amplitudeSource = source(model.fitAmplitude);
         const char* crestSource = source(model.crest == SolitaryWaveModel::Crest::fit);
-        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource};
+        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource, number(c.shapeFloor)};
         c.description = "a = " + number(wave.amplitude) + " m " + amplitudeSource + ", x_c = " + number(wave.crest) +
-                        " m " + crestSource;
+                        " m " + crestSource + ", any sech^2 >= " + number(c.shapeFloor, 3) + " %";
         return c;
     };
     return kind;
@@ -262,6 +263,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
         row.time = t.value;
         row.samples = c.samples.size();
         row.error = relativeError(c.solution, detected);
+        row.shapeFloor = c.shapeFloor;
         summary.rows.push_back(row);
         csv << t.name << "," << number(row.error) << "," << row.samples;
         for (const std::string& value : c.columns) csv << "," << value;
@@ -285,9 +287,13 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
                            {{base + ".csv", 1, 3, kind.curveTitle, "lines lw 2 lc rgb 'black'"},
                             {base + ".csv", 1, 2, "detected free surface", "points pt 7 ps 0.5 lc rgb 'blue'"}}});
     }
-    double sum = 0;
-    for (const SurfaceErrorRow& r : summary.rows) sum += r.error;
+    double sum = 0, floorSum = 0;
+    for (const SurfaceErrorRow& r : summary.rows) {
+        sum += r.error;
+        floorSum += r.shapeFloor;
+    }
     summary.meanError = sum / summary.rows.size();
+    summary.meanShapeFloor = floorSum / summary.rows.size();
     const std::string errorCsv = summary.outputDir + "/error.csv";
     writeTextFile(errorCsv, csv.str());
     if (s.writePlots) {
@@ -298,6 +304,11 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
                         "t [s]",
                         "relative error [%]",
                         {{errorCsv, 1, 2, "relative error", "linespoints pt 7 lc rgb 'red'"}}});
+        const auto floorColumn = std::find(kind.columns.begin(), kind.columns.end(), "sech2_floor_percent");
+        if (floorColumn != kind.columns.end())
+            figures.front().curves.push_back({errorCsv, 1, int(4 + (floorColumn - kind.columns.begin())),
+                                              "least error of any sech^2 (amplitude, width, crest free)",
+                                              "linespoints pt 6 lc rgb 'gray40'"});
         plotWithGnuplot(summary.outputDir + "/plots.gp", figures);
     }
     return summary;

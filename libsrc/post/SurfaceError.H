@@ -28,10 +28,12 @@
 // own still-water level (constant/particleProperties), as depth case does.
 //
 // Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, then the solution's
-// columns: a, x_c and how each was obtained, or the reference case), profile_<time>.csv (x, detected,
+// columns: a, x_c and how each was obtained, and sech2_floor_percent (sech2ShapeFloor: the least error any
+// sech^2 reaches on the same samples), or the reference case), profile_<time>.csv (x, detected,
 // solution) for plotTimes, and with writePlots on (the default) error.png, profile_<time>.png and the
 // gnuplot script plots.gp.
 #pragma once
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -80,12 +82,14 @@ std::string describe(const SurfaceErrorSettings& settings);
 
 struct SurfaceErrorRow {
     double time = 0, error = 0;
+    double shapeFloor = NAN;  // solitaryWave: sech2ShapeFloor of the same samples; NaN for other solutions
     std::size_t samples = 0;
 };
 
 struct SurfaceErrorSummary {
     std::vector<SurfaceErrorRow> rows;
     double meanError = 0;
+    double meanShapeFloor = NAN;  // NaN when the solution has no shape floor
     std::string outputDir;
 };
 
@@ -103,6 +107,7 @@ void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wa
 struct TimeComparison {
     std::vector<ElevationSample> samples;
     std::vector<double> solution;
+    double shapeFloor = NAN;
     std::vector<std::string> columns;
     std::string description;
 };

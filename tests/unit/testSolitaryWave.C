@@ -95,6 +95,44 @@ TEST(SolitaryWave, FitRejectsDataWithoutAWave) {
     EXPECT_THROW(sph::fitSolitaryWave(model(), 1.0, {}), sph::FatalError);
 }
 
+TEST(SolitaryWave, ShapeFloorSeparatesTheShapeFromTheFit) {
+    // A sech^2 20 % wider than Eq. 13 allows for its amplitude: Eq. 13's best fit misses it by several
+    // per cent, but a sech^2 of free width matches it, so the floor is ~0.
+    const sph::SolitaryWave eq13 = wave(0.06, 2.0);
+    std::vector<sph::ElevationSample> wide;
+    for (double x = 1.0; x <= 3.0; x += 0.005) {
+        const double s = 1 / std::cosh(eq13.inverseLength() / 1.2 * (x - 2.0));
+        wide.push_back({x, 0.06 * s * s});
+    }
+    const sph::SolitaryWave fitted = sph::fitSolitaryWave(model(), 1.0, wide);
+    std::vector<double> y, eta;
+    for (const sph::ElevationSample& e : wide) {
+        y.push_back(fitted.elevation(e.x));
+        eta.push_back(e.eta);
+    }
+    const double fitError = sph::relativeError(y, eta);
+    EXPECT_GT(fitError, 3.0);
+    EXPECT_LT(sph::sech2ShapeFloor(fitted, wide), 0.05);
+    // An asymmetric wave (the back face steeper, as the runs show): no sech^2 follows it, the floor stays
+    // above zero and below the fitted Eq. 13's error.
+    std::vector<sph::ElevationSample> skewed;
+    for (double x = 1.0; x <= 3.0; x += 0.005) {
+        const double k = eq13.inverseLength() * (x < 2.0 ? 1.4 : 1.0);
+        const double s = 1 / std::cosh(k * (x - 2.0));
+        skewed.push_back({x, 0.06 * s * s});
+    }
+    const sph::SolitaryWave fittedSkewed = sph::fitSolitaryWave(model(), 1.0, skewed);
+    y.clear();
+    eta.clear();
+    for (const sph::ElevationSample& e : skewed) {
+        y.push_back(fittedSkewed.elevation(e.x));
+        eta.push_back(e.eta);
+    }
+    const double floor = sph::sech2ShapeFloor(fittedSkewed, skewed);
+    EXPECT_GT(floor, 1.0);
+    EXPECT_LE(floor, sph::relativeError(y, eta) + 1e-9);
+}
+
 TEST(SolitaryWave, RelativeErrorIsSeedEq15) {
     EXPECT_EQ(sph::relativeError({0.01, 0.05, 0.02}, {0.01, 0.05, 0.02}), 0.0);
     // A known offset: sum |0.004| / sum |y| = 0.012 / 0.08.
@@ -149,7 +187,7 @@ TEST(SolitaryWave, SphErrorOnExactSurfaceIsZeroAndPlots) {
     EXPECT_NE(r.output.find("over 1 times in [0, 0]"), std::string::npos) << r.output;
     const std::string out = s.c + "/postProcessing/sphError/";
     const std::string csv = readFile(out + "error.csv");
-    EXPECT_EQ(csv.rfind("time,error_percent,samples,amplitude,crest,amplitude_source,crest_source\n", 0), 0u) << csv;
+    EXPECT_EQ(csv.rfind("time,error_percent,samples,amplitude,crest,amplitude_source,crest_source,sech2_floor_percent\n", 0), 0u) << csv;
     EXPECT_NE(csv.find(",41,"), std::string::npos) << csv;  // the 41 upward-facing samples only
     EXPECT_NE(csv.find("fitted,fitted"), std::string::npos) << csv;
     std::istringstream rows(csv);

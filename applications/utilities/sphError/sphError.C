@@ -13,6 +13,7 @@ Usage
     sphError [-case dir] [-time t[,t2...] | -latestTime]
 \*---------------------------------------------------------------------------*/
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include "caseio/ArgList.H"
 #include "caseio/TimeDirectories.H"
@@ -33,8 +34,11 @@ static int sphError(int argc, char** argv) {
     std::cout << "\nMean relative error = " << s.meanError << " % over " << s.rows.size() << " times in ["
               << sph::timeName(s.rows.front().time) << ", " << sph::timeName(s.rows.back().time) << "]"
               << (settings.crestWindow > 0 ? " (|x - x_c| <= " + sph::number(settings.crestWindow) + "/k)" : std::string())
-              << "\n"
-              << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "")
+              << "\n";
+    if (std::isfinite(s.meanShapeFloor))
+        std::cout << "Mean least error of any sech^2 = " << s.meanShapeFloor
+                  << " % (amplitude, width and crest free: the part of the error that is the wave's shape)\n";
+    std::cout << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "")
               << "\nExecutionTime = " << seconds << " s\n\nEnd\n";
     return 0;
 }
