@@ -21,4 +21,13 @@ SPH_HD SPH_INLINE T mmax(T a, T b) { return a > b ? a : b; }
 template <class T>
 SPH_HD SPH_INLINE T mmin(T a, T b) { return a < b ? a : b; }
 
+// Index of the lowest set bit of a non-zero mask (the device's __ffs, the host's ctz).
+SPH_HD SPH_INLINE int lowestSetBit(unsigned mask) {
+#if defined(__CUDA_ARCH__)
+    return __ffs(mask) - 1;
+#else
+    return __builtin_ctz(mask);
+#endif
+}
+
 } // namespace sph

@@ -7,7 +7,7 @@
 
 namespace sph {
 
-constexpr int maxNeighbourChunk = 32;   // the rates loop's candidate buffer (solver/StepFunctors.H)
+constexpr int maxNeighbourChunk = 32;   // the bits of the rates loop's candidate mask (solver/StepFunctors.H)
 
 struct PhysicsParameters {
     int dimension = 2;

@@ -141,16 +141,17 @@ struct EvaluateRates {
                 }
                 return;
             }
+            // The candidates inside are bits of a mask, not a list: a list indexed by a counter lives in
+            // the GPU thread's local memory (a 144-byte stack frame), the mask in one register.
             for (int first = begin; first < end; first += chunk) {
                 const int last = end - first > chunk ? first + chunk : end;
-                int inside[maxNeighbourChunk];
-                int count = 0;
+                unsigned inside = 0;
                 for (int j = first; j < last; ++j) {
                     const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
-                    if (dot(rij, rij) < support2 && j != i) inside[count++] = j;
+                    if (dot(rij, rij) < support2 && j != i) inside |= 1u << (j - first);
                 }
-                for (int k = 0; k < count; ++k) {
-                    const int j = inside[k];
+                for (; inside != 0; inside &= inside - 1) {
+                    const int j = first + lowestSetBit(inside);
                     const Vec<Real, Dim> rij = pi.x - load<Real, Dim>(f.x, j);
                     pair.accumulate(pi, particle(j), rij, dot(rij, rij), densitySum, diffusionSum, acceleration);
                 }

@@ -55,6 +55,18 @@ fullRuns() {
     done
   done
 }
+# A previous build carried beside this one (build-gpu-base/{bin/sphBenchmark,lib/libsph.so,VERSION}): the
+# same rows from both in the same call, so a change is timed against what it replaces on the same card.
+compareBase() {
+  [ -x build-gpu-base/bin/sphBenchmark ] || return 0
+  say "previous build ($(cat build-gpu-base/VERSION)) against this one, same call"
+  for b in build-gpu-base build-gpu; do
+    echo "-- $b" | tee -a "$log"
+    LD_LIBRARY_PATH=$PWD/$b/lib:$PWD/.gpu-libs timeout 60 "$PWD/$b/bin/sphBenchmark" "$@" -csv "$OUT/benchmark_$b.csv" 2>&1 |
+      tee -a "$log" | grep -vE "^$"
+  done
+}
+compareBase -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 300
 if [ "$mode" = quick ]; then
   say "benchmark (quick)"
   bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500

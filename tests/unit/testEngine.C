@@ -232,3 +232,35 @@ TEST(Engine, FloatPositionsTakeSmallStepsFarFromTheOrigin) {
         EXPECT_EQ(plain, 3.9f);
     }
 }
+
+// The chunked rates loop (the GPU's default, 16) only regroups the plain loop's candidates: the same pairs
+// in the same order, so every chunk gives the plain loop's result bit for bit, with cells of h and of 2h.
+TEST(Engine, ChunkedRatesLoopEqualsThePlainLoop) {
+    for (int dim : {2, 3})
+        for (int cellsPerSupport : {1, 2}) {
+            PhysicsParameters p = freeBlockParameters(dim);
+            p.densityDiffusion = "deltaSPH";
+            p.cellsPerSupport = cellsPerSupport;
+            CaseState plain = freeBlock(dim, dim == 2 ? 24 : 9, 5);
+            auto run = [&](CaseState& s, int chunk) {
+                p.neighbourChunk = chunk;
+                TimeStepControl control;
+                auto engine = makeHostEngine(2, p);
+                engine->upload(s);
+                for (int n = 0; n < 5; ++n) engine->step(control, 1e9);
+                engine->download(s);
+            };
+            const CaseState initial = plain;
+            run(plain, 1);
+            for (int chunk : {5, 16, 32}) {
+                CaseState chunked = initial;
+                run(chunked, chunk);
+                const std::string where = std::to_string(dim) + "D, cells of support/" +
+                                          std::to_string(cellsPerSupport) + ", chunk " + std::to_string(chunk);
+                EXPECT_EQ(chunked.position[0], plain.position[0]) << where;
+                EXPECT_EQ(chunked.velocity[dim - 1], plain.velocity[dim - 1]) << where;
+                EXPECT_EQ(chunked.density, plain.density) << where;
+            }
+            EXPECT_NE(plain.density, initial.density);
+        }
+}
