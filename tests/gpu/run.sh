@@ -3,8 +3,9 @@
 #   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
 #   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
 #   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
-#   quick: tests, a small benchmark and the float full runs (about 1 min); medium: tests, benchmark, variants, float full
-#   runs, the GPU Pareto front (about 4 min); full: all of it (about 7 min); stress: runStress full.
+#   quick: tests, the previous build against this one, a small benchmark and the float full runs (about 2 min);
+#   medium: tests, the comparison, benchmark, float full runs, ncu, 4M, the GPU Pareto front (about 6 min);
+#   full: all of it (about 9 min); stress: runStress full.
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried.
 set -u -o pipefail
 cd "$(dirname "$0")/../.." || exit 1
@@ -71,53 +72,56 @@ if [ "$mode" = quick ]; then
   say "benchmark (quick)"
   bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
   bench -case $db -dp 0.0134,0.00423 -backend cuda -steps 200
-  bench -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 200
   fullRuns float
   exit 0
 fi
 
-# Ordered by what matters most, so that a call cut short by its limit still returns the first parts.
-say "benchmark: GPU, 1000 steps (4M: 200), the default neighbour search (cells of h, chunk 16)"
+# Ordered by what matters most, so that a call cut short by its limit still returns the first parts:
+# the tables, the targets' full runs, what bounds the rates kernel, 4M, the Pareto front; then the rest.
+say "benchmark: GPU, 1000 steps, the default neighbour search (cells of h, chunk 16)"
 timeout 40 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) to 32"
-timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,8,16,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
-precisions="float double"
-[ "$mode" = medium ] && precisions=float
-fullRuns $precisions
+fullRuns float
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
-for name in scottRussellWave2D damBreak3D; do
-  [ "$mode" = medium ] && break
-  last=$(ls -d /tmp/full_${name}_double/[0-9]* | sort -g | tail -1 | xargs basename)
-  say "float against double, $name at $last"
-  python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
-done
-
-say "run time against error (Scott Russell, GPU, float, delta-SPH; the seed scheme at two resolutions)"
-PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 120 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
-[ "$mode" = medium ] && { say "done (medium)"; exit 0; }
-PATH=$bin:$PATH OUT=$OUT/rtveSeed WORK=/tmp/rtveSeed timeout 40 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0117 0.0045" -scheme seed -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
-
-say "benchmark: GPU, 4M particles, 200 steps"
-timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-
-say "benchmark: CPU on this machine, 1 core and all cores"
-timeout 25 "$bin/sphBenchmark" -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 30 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 if command -v ncu > /dev/null; then
-  say "ncu: the rates kernel's limits, 3D 1M float (old loop: cps 1 chunk 1; new default: cps 2 chunk 16)"
+  say "ncu: the rates kernel's limits, 3D 1M float (cells of 2h, plain loop; the default: cells of h, chunk 16)"
   for variant in "1 1" "2 16"; do
     set -- $variant
     echo "== ncu rates kernel, cellsPerSupport $1, chunk $2" >> "$OUT/ncu_rates.txt"
     timeout 45 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
       --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
-      "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda -cellsPerSupport $1 -chunk $2 -steps 1 2>&1 |
-      grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
+      --section MemoryWorkloadAnalysis "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
+      -cellsPerSupport $1 -chunk $2 -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
   done
+  grep -E "^==|Throughput|Duration|Registers|Achieved Occupancy|Theoretical Occupancy|Warp Cycles Per Issued|L1/TEX Hit|L2 Hit" \
+    "$OUT/ncu_rates.txt" | tee -a "$log"
 fi
+
+say "benchmark: GPU, 4M particles, 200 steps"
+timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+
+say "run time against error (Scott Russell, GPU, float, delta-SPH)"
+PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 150 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
+[ "$mode" = medium ] && { say "done (medium)"; exit 0; }
+
+fullRuns double
+for name in scottRussellWave2D damBreak3D; do
+  last=$(ls -d /tmp/full_${name}_double/[0-9]* | sort -g | tail -1 | xargs basename)
+  say "float against double, $name at $last"
+  python3 tests/gpu/compareStates.py /tmp/full_${name}_float/$last/particles.bin /tmp/full_${name}_double/$last/particles.bin 2>&1 | tee -a "$log"
+done
+
+say "benchmark: CPU on this machine, 1 core and all cores"
+timeout 25 "$bin/sphBenchmark" -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 30 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+
+say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) to 32"
+timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 2 -chunk 8,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+
+PATH=$bin:$PATH OUT=$OUT/rtveSeed WORK=/tmp/rtveSeed timeout 40 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
+  -dp "0.0117 0.0045" -scheme seed -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
 say "done"
