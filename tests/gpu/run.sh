@@ -5,7 +5,7 @@
 #   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
 #   quick: tests, the previous build against this one, a small benchmark and the float full runs (about 2 min);
 #   medium: tests, the comparison, benchmark, float full runs, ncu, 4M, the GPU Pareto front (about 6 min);
-#   full: all of it (about 9 min); stress: runStress full.
+#   full: all of it (about 9 min); stress: runStress full; tiny: the GPU tests and the 1M row of both builds.
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried.
 set -u -o pipefail
 cd "$(dirname "$0")/../.." || exit 1
@@ -30,8 +30,10 @@ fi
 say "GPU tests"
 timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
 
-say "application and bad-input tests on the cuda backend"
-SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+if [ "$mode" != tiny ]; then
+  say "application and bad-input tests on the cuda backend"
+  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+fi
 
 bench() { "$bin/sphBenchmark" "$@" -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
 sr=tutorials/scottRussellWave2D
@@ -67,6 +69,11 @@ compareBase() {
       tee -a "$log" | grep -vE "^$"
   done
 }
+if [ "$mode" = tiny ]; then   # for a call with about 2 minutes left after the start
+  compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
+  bench -case $sr -dp 0.0062 -backend cuda -precision float -steps 1000
+  exit 0
+fi
 compareBase -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 300
 if [ "$mode" = quick ]; then
   say "benchmark (quick)"
