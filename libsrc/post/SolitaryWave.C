@@ -50,9 +50,9 @@ Eigen::VectorXd residuals(const SolitaryWave& w, const std::vector<ElevationSamp
     return r;
 }
 
-// Minimises f from the simplex (4 points in 3 parameters), which it leaves contracted around the minimum.
+// Minimises f from the simplex (4 points in 3 parameters); returns the best point it found and f there.
 template <class F>
-void nelderMead(const F& f, std::vector<Eigen::Vector3d>& simplex) {
+std::pair<Eigen::Vector3d, double> nelderMead(const F& f, std::vector<Eigen::Vector3d> simplex) {
     std::vector<double> value(4);
     for (int k = 0; k < 4; ++k) value[k] = f(simplex[k]);
     for (int iteration = 0; iteration < 500; ++iteration) {
@@ -87,6 +87,8 @@ void nelderMead(const F& f, std::vector<Eigen::Vector3d>& simplex) {
             }
         }
     }
+    const int best = int(std::min_element(value.begin(), value.end()) - value.begin());
+    return {simplex[best], value[best]};
 }
 
 } // namespace
@@ -188,12 +190,11 @@ double sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSam
     for (double scale : {0.1, 0.03, 0.01}) {
         std::vector<Eigen::Vector3d> simplex(4, best);
         for (int k = 0; k < 3; ++k) simplex[k + 1][k] += scale * (k == 1 ? 2 / best[2] : best[k]);
-        nelderMead(error, simplex);
-        for (const Eigen::Vector3d& p : simplex)
-            if (error(p) < bestValue) {
-                best = p;
-                bestValue = error(p);
-            }
+        const auto [point, value] = nelderMead(error, simplex);
+        if (value < bestValue) {
+            best = point;
+            bestValue = value;
+        }
     }
     return bestValue;
 }

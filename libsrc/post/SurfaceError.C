@@ -120,7 +120,8 @@ void readReferenceRunCoeffs(const Dictionary& c, const std::string& caseDir, con
 
 SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
     SolutionKind kind;
-    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source", "sech2_floor_percent"};
+    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source"};
+    kind.shapeFloor = true;
     kind.profileColumn = "analytic_elevation";
     kind.curveTitle = "analytic (seed Eq. 13)";
     const SolitaryWaveModel model = s.wave;
@@ -141,7 +142,7 @@ SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
         c.samples = std::move(samples);
         const char* amplitudeSource = source(model.fitAmplitude);
         const char* crestSource = source(model.crest == SolitaryWaveModel::Crest::fit);
-        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource, number(c.shapeFloor)};
+        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource};
         c.description = "a = " + number(wave.amplitude) + " m " + amplitudeSource + ", x_c = " + number(wave.crest) +
                         " m " + crestSource + ", any sech^2 >= " + number(c.shapeFloor, 3) + " %";
         return c;
@@ -177,8 +178,8 @@ std::string describe(const SurfaceErrorSettings& s) {
     if (s.solution == "referenceRun")
         line += " (case " + s.reference.name + ")";
     else
-        line += ", amplitude " + std::string(s.wave.fitAmplitude ? "fitted" : "given") + ", crest " +
-                (s.wave.crest == SolitaryWaveModel::Crest::fit ? "fitted" : "given");
+        line += std::string(", amplitude ") + source(s.wave.fitAmplitude) + ", crest " +
+                source(s.wave.crest == SolitaryWaveModel::Crest::fit);
     line += ", samples: " + s.surface;
     if (s.solution == "solitaryWave") line += " + " + number(s.heightOffset) + " m";
     line += " in x = [" + number(s.window[0]) + ", " + number(s.window[1]) + "]";
@@ -249,7 +250,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     std::ostringstream csv;
     csv << "time,error_percent,samples";
     for (const std::string& column : kind.columns) csv << "," << column;
-    csv << "\n";
+    csv << (kind.shapeFloor ? ",sech2_floor_percent\n" : "\n");
     std::vector<PlotFigure> figures;
     for (const TimeDirectory& t : times) {
         std::vector<ElevationSample> samples = surfaceSamples(caseDir, t, s);
@@ -267,6 +268,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
         summary.rows.push_back(row);
         csv << t.name << "," << number(row.error) << "," << row.samples;
         for (const std::string& value : c.columns) csv << "," << value;
+        if (kind.shapeFloor) csv << "," << number(row.shapeFloor);
         csv << "\n";
         log << "Time = " << t.name << "  error " << number(row.error) << " %  (" << row.samples << " samples, "
             << c.description << ")\n";
@@ -293,7 +295,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
         floorSum += r.shapeFloor;
     }
     summary.meanError = sum / summary.rows.size();
-    summary.meanShapeFloor = floorSum / summary.rows.size();
+    if (kind.shapeFloor) summary.meanShapeFloor = floorSum / summary.rows.size();
     const std::string errorCsv = summary.outputDir + "/error.csv";
     writeTextFile(errorCsv, csv.str());
     if (s.writePlots) {
@@ -304,9 +306,8 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
                         "t [s]",
                         "relative error [%]",
                         {{errorCsv, 1, 2, "relative error", "linespoints pt 7 lc rgb 'red'"}}});
-        const auto floorColumn = std::find(kind.columns.begin(), kind.columns.end(), "sech2_floor_percent");
-        if (floorColumn != kind.columns.end())
-            figures.front().curves.push_back({errorCsv, 1, int(4 + (floorColumn - kind.columns.begin())),
+        if (kind.shapeFloor)   // the last column, after time, error_percent, samples and the kind's
+            figures.front().curves.push_back({errorCsv, 1, int(4 + kind.columns.size()),
                                               "least error of any sech^2 (amplitude, width, crest free)",
                                               "linespoints pt 6 lc rgb 'gray40'"});
         plotWithGnuplot(summary.outputDir + "/plots.gp", figures);

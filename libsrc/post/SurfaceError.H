@@ -107,7 +107,7 @@ void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wa
 struct TimeComparison {
     std::vector<ElevationSample> samples;
     std::vector<double> solution;
-    double shapeFloor = NAN;
+    double shapeFloor = NAN;             // where SolutionKind::shapeFloor
     std::vector<std::string> columns;
     std::string description;
 };
@@ -117,6 +117,9 @@ struct SolutionKind {
     std::vector<std::string> columns;   // its error.csv columns after time, error_percent, samples
     std::string profileColumn;          // its column of profile_<time>.csv
     std::string curveTitle;             // its curve in the profile plots
+    // Whether compare() sets TimeComparison::shapeFloor: then error.csv ends with sech2_floor_percent,
+    // error.png shows it and the summary has its mean.
+    bool shapeFloor = false;
     // Throws, before anything is written, when a compared time cannot be compared.
     std::function<void(const std::vector<TimeDirectory>&)> checkTimes;
     // One time: this run's samples in the window (never empty) against the solution.
