@@ -1,12 +1,16 @@
 #!/bin/bash
-# tests/gpu/run.sh [quick|medium|full|stress] — everything that needs the GPU, for one call of the device tool:
-#   device check, the GPU test suite (CPU = GPU per field), the application and bad-input tests on the
-#   CUDA backend, the benchmark tables (seed Tables 3 and 4 for today's hardware), and full tutorial runs
-#   on the GPU in float and double with their float-vs-double difference. Tables and logs go to $OUT.
-#   quick: tests, the previous build against this one, a small benchmark and the float full runs (about 2 min);
-#   medium: tests, the comparison, benchmark, float full runs, ncu, 4M, the GPU Pareto front (about 6 min);
-#   full: all of it (about 9 min); stress: runStress full; tiny: the GPU tests and the 1M row of both builds.
-# Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried.
+# tests/gpu/run.sh [tiny|quick|perf|accuracy|stress] — everything that needs the GPU, for one call of the device tool.
+#   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
+#   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
+#             this one, a small benchmark and the float full runs (about 2 min);
+#   perf:     issue 3 (about 8 min): the tests, the comparison, the benchmark tables (seed Tables 3 and 4 for
+#             today's hardware), the full tutorial runs in float and double with their difference, ncu, 4M, the
+#             CPU rows of this host and the neighbour-search variants;
+#   accuracy: issue 4 (about 7 min): the GPU tests, the run-time-against-error Pareto front to 100k particles,
+#             the seed scheme's points, and the 8 m tank at three resolutions to 4 s;
+#   stress:   runStress full on the GPU.
+# Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried. gpu.log and
+# results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
 set -u -o pipefail
 cd "$(dirname "$0")/../.." || exit 1
 mode=${1:-quick}
@@ -15,7 +19,12 @@ mkdir -p "$OUT"
 export LD_LIBRARY_PATH=$PWD/build-gpu/lib:$PWD/.gpu-libs:${LD_LIBRARY_PATH:-}
 bin=$PWD/build-gpu/bin
 log=$OUT/gpu.log
-say() { echo "== $*" | tee -a "$log"; }
+# The device tool returns at most 8 files: the tables and logs go to $res, packed into $OUT/results.tgz.
+res=/tmp/sph-gpu-results
+rm -rf "$res" && mkdir -p "$res"
+pack() { tar czf "$OUT/results.tgz.part" -C "$res" . && mv "$OUT/results.tgz.part" "$OUT/results.tgz"; }
+say() { pack; echo "== $*" | tee -a "$log"; }
+trap pack EXIT
 
 say "device"
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv 2>&1 | tee -a "$log"
@@ -23,19 +32,21 @@ nproc | sed 's/^/cpu cores: /' | tee -a "$log"
 
 if [ "$mode" = stress ]; then
   say "stress suite, full lengths, on the GPU (tests/stress/runStress full)"
-  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda OUT=$OUT WORK=/tmp/stress timeout 540 bash tests/stress/runStress full 2>&1 | tee -a "$log"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda OUT=$res WORK=/tmp/stress timeout 540 bash tests/stress/runStress full 2>&1 | tee -a "$log"
   exit 0
 fi
 
-say "GPU tests"
-timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
+if [ "$mode" != accuracy ]; then
+  say "GPU tests"
+  timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
+fi
 
-if [ "$mode" != tiny ]; then
+if [ "$mode" = quick ] || [ "$mode" = perf ]; then
   say "application and bad-input tests on the cuda backend"
   SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 fi
 
-bench() { "$bin/sphBenchmark" "$@" -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
+bench() { "$bin/sphBenchmark" "$@" -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
 sr=tutorials/scottRussellWave2D
 db=tutorials/damBreak3D
 # -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
@@ -65,7 +76,7 @@ compareBase() {
   say "previous build ($(cat build-gpu-base/VERSION)) against this one, same call"
   for b in build-gpu-base build-gpu; do
     echo "-- $b" | tee -a "$log"
-    LD_LIBRARY_PATH=$PWD/$b/lib:$PWD/.gpu-libs timeout 60 "$PWD/$b/bin/sphBenchmark" "$@" -csv "$OUT/benchmark_$b.csv" 2>&1 |
+    LD_LIBRARY_PATH=$PWD/$b/lib:$PWD/.gpu-libs timeout 60 "$PWD/$b/bin/sphBenchmark" "$@" -csv "$res/benchmark_$b.csv" 2>&1 |
       tee -a "$log" | grep -vE "^$"
   done
 }
@@ -74,6 +85,21 @@ if [ "$mode" = tiny ]; then   # for a call with about 2 minutes left after the s
   bench -case $sr -dp 0.0062 -backend cuda -precision float -steps 1000
   exit 0
 fi
+
+if [ "$mode" = accuracy ]; then
+  # Run time against error in the 4 m tank, 1465 to 100k particles (issue 4's Pareto front), then the seed
+  # scheme, then the 8 m tank where the wave leaves its tail behind before it is compared (to 4 s).
+  rtve() { local name=$1 limit=$2; shift 2
+    say "run time against error: $name"
+    PATH=$bin:$PATH OUT=$res/$name WORK=/tmp/$name timeout "$limit" tutorials/scottRussellWave2D/runTimeVsError \
+      -backend cuda -precision float "$@" 2>&1 | tee -a "$log" | grep -v "^gnuplot"; }
+  rtve rtve 170 -dp "0.0233 0.0158 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH
+  rtve rtveLong 240 -dp "0.005 0.0035 0.0025" -scheme deltaSPH -length 8 -endTime 4 -writeInterval 0.1
+  rtve rtveSeed 60 -dp "0.0117 0.0045" -scheme seed
+  say "done (accuracy)"
+  exit 0
+fi
+
 compareBase -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 300
 if [ "$mode" = quick ]; then
   say "benchmark (quick)"
@@ -83,36 +109,38 @@ if [ "$mode" = quick ]; then
   exit 0
 fi
 
-# Ordered by what matters most, so that a call cut short by its limit still returns the first parts:
-# the tables, the targets' full runs, what bounds the rates kernel, 4M, the Pareto front; then the rest.
+# perf, ordered by what matters most, so that a call cut short by its limit still returns the first parts:
+# the tables, the targets' full runs, what bounds the rates kernel, 4M; then the rest.
 say "benchmark: GPU, 1000 steps, the default neighbour search (cells of h, chunk 16)"
-timeout 40 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 40 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 fullRuns float
-cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$OUT/log.sphSolve.scottRussell.float" 2>/dev/null
+cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$res/log.sphSolve.scottRussell.float" 2>/dev/null
 
 if command -v ncu > /dev/null; then
   say "ncu: the rates kernel's limits, 3D 1M float (cells of 2h, plain loop; the default: cells of h, chunk 16)"
   for variant in "1 1" "2 16"; do
     set -- $variant
-    echo "== ncu rates kernel, cellsPerSupport $1, chunk $2" >> "$OUT/ncu_rates.txt"
+    echo "== ncu rates kernel, cellsPerSupport $1, chunk $2" >> "$res/ncu_rates.txt"
     timeout 45 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
       --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
       --section MemoryWorkloadAnalysis "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
-      -cellsPerSupport $1 -chunk $2 -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$OUT/ncu_rates.txt"
+      -cellsPerSupport $1 -chunk $2 -steps 1 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" >> "$res/ncu_rates.txt"
   done
   grep -E "^==|Throughput|Duration|Registers|Achieved Occupancy|Theoretical Occupancy|Warp Cycles Per Issued|L1/TEX Hit|L2 Hit" \
-    "$OUT/ncu_rates.txt" | tee -a "$log"
+    "$res/ncu_rates.txt" | tee -a "$log"
+fi
+
+if command -v ncu > /dev/null; then
+  say "where a step's time goes: every kernel of 10 steps (5 warm-up + 5), 3D 1M float, default search"
+  timeout 60 ncu --clock-control none --csv --metrics gpu__time_duration.sum --kernel-name-base demangled \
+    "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda -steps 5 > "$res/ncu_kernels.csv" 2>&1
+  python3 tests/gpu/kernelTimes.py "$res/ncu_kernels.csv" 10 2>&1 | tee -a "$log"
 fi
 
 say "benchmark: GPU, 4M particles, 200 steps"
-timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-
-say "run time against error (Scott Russell, GPU, float, delta-SPH)"
-PATH=$bin:$PATH OUT=$OUT/rtve WORK=/tmp/rtve timeout 150 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0233 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
-[ "$mode" = medium ] && { say "done (medium)"; exit 0; }
+timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 fullRuns double
 for name in scottRussellWave2D damBreak3D; do
@@ -122,13 +150,11 @@ for name in scottRussellWave2D damBreak3D; do
 done
 
 say "benchmark: CPU on this machine, 1 core and all cores"
-timeout 25 "$bin/sphBenchmark" -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 30 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 25 "$bin/sphBenchmark" -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 30 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
 say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) to 32"
-timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 2 -chunk 8,32 -steps 300 -csv "$OUT/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 2 -chunk 8,32 -steps 300 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
-PATH=$bin:$PATH OUT=$OUT/rtveSeed WORK=/tmp/rtveSeed timeout 40 tutorials/scottRussellWave2D/runTimeVsError -backend cuda \
-  -dp "0.0117 0.0045" -scheme seed -precision float 2>&1 | tee -a "$log" | grep -v "^gnuplot"
-say "done"
+say "done (perf)"
