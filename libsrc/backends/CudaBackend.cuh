@@ -67,23 +67,18 @@ static __global__ void iotaKernel(int n, int* v) {
     if (i < n) v[i] = i;
 }
 
-// cellStart[c] = first sorted position with key >= c (a lower bound), for c = 0 .. nKeys.
-static __global__ void cellStartKernel(int n, int nKeys, const int* sortedKey, int* cellStart) {
-    const int c = blockIdx.x * blockDim.x + threadIdx.x;
-    if (c > nKeys) return;
-    int lo = 0, hi = n;
-    while (lo < hi) {
-        const int mid = (lo + hi) / 2;
-        if (sortedKey[mid] < c) lo = mid + 1;
-        else hi = mid;
-    }
-    cellStart[c] = lo;
+// Particles per cell, counted into cellStart (zeroed), which an in-place exclusive sum then turns into
+// cellStart[c] = the first sorted position of cell c (for c = 0 .. nKeys).
+static __global__ void cellCountKernel(int n, const int* sortedKey, int* count) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n) atomicAdd(count + sortedKey[i], 1);
 }
 
 struct CudaBackend {
     static constexpr const char* name = "cuda";
     static constexpr int blockSize = 256;
-    static constexpr int neighbourChunk = 16;   // rates loop: test 16 candidates, then run their pairs (NOTES)
+    static constexpr bool cutRows = false;      // rows of cells cut to the support sphere (NOTES)
+    static constexpr int neighbourChunk = 32;   // rates loop: test 32 candidates, then run their pairs (NOTES: 6 % faster than 16 on an H100)
 
     template <class T>
     class Array {
@@ -166,9 +161,17 @@ struct CudaBackend {
             SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(s.temp.data(), tempBytes, key, s.sortedKey.data(),
                                                            s.index.data(), order.data(), n, 0, bits));
         }
-        cellStartKernel<<<(nKeys + 1 + blockSize - 1) / blockSize, blockSize>>>(n, nKeys, s.sortedKey.data(),
-                                                                               cellStart.data());
-        SPH_CUDA_CHECK(cudaGetLastError());
+        // cellStart by counts and a prefix sum: O(n + cells) at memory speed. A binary search per cell took
+        // 5 % of a 1M-particle 3D step on an H100 (NOTES: where a step's time goes).
+        SPH_CUDA_CHECK(cudaMemsetAsync(cellStart.data(), 0, (std::size_t(nKeys) + 1) * sizeof(int)));
+        if (n > 0) {
+            cellCountKernel<<<(n + blockSize - 1) / blockSize, blockSize>>>(n, s.sortedKey.data(), cellStart.data());
+            SPH_CUDA_CHECK(cudaGetLastError());
+        }
+        std::size_t scanBytes = 0;
+        SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, cellStart.data(), cellStart.data(), nKeys + 1));
+        if (scanBytes > s.temp.size()) s.temp.resize(scanBytes);
+        SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(s.temp.data(), scanBytes, cellStart.data(), cellStart.data(), nKeys + 1));
     }
 
     template <class T>

@@ -105,7 +105,7 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     p.integrator = dict.word("integrator", {"rungeKutta2", "symplectic"});
     if (dict.found("neighbourSearch")) {
         const Dictionary& search = dict.subDict("neighbourSearch");
-        search.checkKeys({"cellsPerSupport", "chunk"});
+        search.checkKeys({"cellsPerSupport", "chunk", "rows"});
         const long cells = search.integer("cellsPerSupport", p.cellsPerSupport);
         if (cells != 1 && cells != 2) search.fail("cellsPerSupport", "expected 1 or 2, got " + std::to_string(cells));
         p.cellsPerSupport = static_cast<int>(cells);
@@ -114,6 +114,7 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
             search.fail("chunk", "expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) + ", got " +
                                      std::to_string(chunk));
         p.neighbourChunk = static_cast<int>(chunk);
+        if (search.found("rows")) p.cutRows = search.word("rows", {"full", "sphere"}) == "sphere" ? 1 : 0;
     }
 }
 

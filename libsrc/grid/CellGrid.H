@@ -71,20 +71,52 @@ struct CellGrid {
     // (which may lie outside the grid: rows and columns outside are skipped).
     template <class Visit>
     SPH_HD SPH_INLINE void forNeighbourRanges(const int* c, const int* cellStart, Visit&& visit) const {
+        forNeighbourRanges(c, cellStart, visit, false, Vec<Real, Dim>::zero());
+    }
+    // With cutToSupport, each row is cut to the cells that the support sphere around the point x (in cell
+    // c or not) reaches and rows it misses are skipped: in 3D with reach 2 that visits 0.67 of the cells of
+    // the full rows (NOTES).
+    template <class Visit>
+    SPH_HD SPH_INLINE void forNeighbourRanges(const int* c, const int* cellStart, Visit&& visit, bool cutToSupport,
+                                              const Vec<Real, Dim>& x) const {
         const int xLo = c[0] - reach < 0 ? 0 : c[0] - reach;
         const int xHi = c[0] + reach >= n[0] ? n[0] - 1 : c[0] + reach;
         if (xLo > xHi) return;
+        // The support radius in cells is reach / (1 + 1e-6) (forSupport); reach + 1e-3 covers that and the
+        // rounding of x in float (about 1e-4 of a cell 4 m from the origin).
+        const Real radius2 = (Real(reach) + Real(1e-3)) * (Real(reach) + Real(1e-3));
+        // Cells on the grid's faces are never cut away: they also hold the particles clamped into the grid,
+        // which lie elsewhere (so a pair found one way is found the other way too).
+        const bool cut = cutToSupport && xLo > 0 && xHi < n[0] - 1;
+        Real f[Dim] = {};   // x relative to cell c, in cells
+        if (cut)
+            for (int d = 0; d < Dim; ++d) f[d] = (x[d] - origin[d]) * invCellSize - Real(c[d]);
+        // Squared distance, in cells, from x to the slab of cells at offset k along axis d.
+        auto gap2 = [&](int d, int k) {
+            const Real g = mmax(Real(0), mmax(Real(k) - f[d], f[d] - Real(k + 1)));
+            return g * g;
+        };
         const int zLo = Dim == 3 ? c[Dim - 1] - reach : 0, zHi = Dim == 3 ? c[Dim - 1] + reach : 0;
         for (int z = zLo; z <= zHi; ++z) {
             if (Dim == 3 && (z < 0 || z >= n[Dim - 1])) continue;
             for (int y = c[1] - reach; y <= c[1] + reach; ++y) {
                 if (y < 0 || y >= n[1]) continue;
+                int rowLo = xLo, rowHi = xHi;
+                const bool faceRow = y == 0 || y == n[1] - 1 || (Dim == 3 && (z == 0 || z == n[Dim - 1] - 1));
+                if (cut && !faceRow) {
+                    const Real left = radius2 - gap2(1, y - c[1]) - (Dim == 3 ? gap2(Dim - 1, z - c[Dim - 1]) : Real(0));
+                    if (left <= Real(0)) continue;
+                    const Real w = msqrt(left);
+                    rowLo = mmax(rowLo, c[0] + static_cast<int>(mfloor(f[0] - w)));
+                    rowHi = mmin(rowHi, c[0] + static_cast<int>(mfloor(f[0] + w)));
+                    if (rowLo > rowHi) continue;
+                }
                 int row[Dim];
                 row[1] = y;
                 if (Dim == 3) row[Dim - 1] = z;
-                row[0] = xLo;
+                row[0] = rowLo;
                 const int first = linear(row);
-                visit(cellStart[first], cellStart[first + (xHi - xLo) + 1]);
+                visit(cellStart[first], cellStart[first + (rowHi - rowLo) + 1]);
             }
         }
     }

@@ -170,7 +170,7 @@ SolitaryWave fitSolitaryWave(const SolitaryWaveModel& m, double t, const std::ve
     return w;
 }
 
-double sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSample>& samples) {
+ShapeFloor sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSample>& samples) {
     // p = (a, x_c, kappa); Eq. 15 of a sech^2 with those parameters against the samples.
     auto error = [&](const Eigen::Vector3d& p) -> double {
         if (!(p[0] > 0) || !(p[2] > 0)) return INFINITY;
@@ -196,7 +196,7 @@ double sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSam
             bestValue = value;
         }
     }
-    return bestValue;
+    return {bestValue, best[0], best[1], best[2]};
 }
 
 } // namespace sph

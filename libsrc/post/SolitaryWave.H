@@ -44,6 +44,10 @@ SolitaryWave fitSolitaryWave(const SolitaryWaveModel& model, double t, const std
 // the width kappa and the crest x_c all free (Eq. 13 ties kappa to a and d), searched by Nelder-Mead from
 // `start`. What no solitary wave of Eq. 13's shape gets below: the part of the error that is the wave's
 // shape (asymmetry, a tail riding on it), not its height or speed.
-double sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSample>& samples);
+struct ShapeFloor {
+    double percent = 0;                  // the least error
+    double amplitude = 0, crest = 0, inverseLength = 0;   // the sech^2 that reaches it
+};
+ShapeFloor sech2ShapeFloor(const SolitaryWave& start, const std::vector<ElevationSample>& samples);
 
 } // namespace sph

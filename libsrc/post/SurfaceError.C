@@ -120,7 +120,9 @@ void readReferenceRunCoeffs(const Dictionary& c, const std::string& caseDir, con
 
 SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
     SolutionKind kind;
-    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source"};
+    // sech2_width_over_eq13: the width 1/kappa of the sech^2 that reaches the floor over Eq. 13's width for that
+    // sech^2's amplitude (above 1: the wave is wider than a solitary wave of its height).
+    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source", "sech2_width_over_eq13"};
     kind.shapeFloor = true;
     kind.profileColumn = "analytic_elevation";
     kind.curveTitle = "analytic (seed Eq. 13)";
@@ -138,13 +140,18 @@ SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
         if (crestWindow > 0) keepNearCrest(samples, wave, crestWindow, t);
         TimeComparison c;
         for (const ElevationSample& e : samples) c.solution.push_back(wave.elevation(e.x));
-        c.shapeFloor = sech2ShapeFloor(wave, samples);
+        const ShapeFloor floor = sech2ShapeFloor(wave, samples);
+        c.shapeFloor = floor.percent;
         c.samples = std::move(samples);
         const char* amplitudeSource = source(model.fitAmplitude);
         const char* crestSource = source(model.crest == SolitaryWaveModel::Crest::fit);
-        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource};
+        SolitaryWave sameHeight = wave;
+        sameHeight.amplitude = floor.amplitude;
+        const double widthRatio = sameHeight.inverseLength() / floor.inverseLength;
+        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource, number(widthRatio, 4)};
         c.description = "a = " + number(wave.amplitude) + " m " + amplitudeSource + ", x_c = " + number(wave.crest) +
-                        " m " + crestSource + ", any sech^2 >= " + number(c.shapeFloor, 3) + " %";
+                        " m " + crestSource + ", any sech^2 >= " + number(c.shapeFloor, 3) + " % (width " +
+                        number(widthRatio, 3) + " x Eq. 13's)";
         return c;
     };
     return kind;

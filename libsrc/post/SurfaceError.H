@@ -28,8 +28,9 @@
 // own still-water level (constant/particleProperties), as depth case does.
 //
 // Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, then the solution's
-// columns: a, x_c and how each was obtained, and sech2_floor_percent (sech2ShapeFloor: the least error any
-// sech^2 reaches on the same samples), or the reference case), profile_<time>.csv (x, detected,
+// columns: a, x_c and how each was obtained, the width of the sech^2 of least error over Eq. 13's for its
+// amplitude, and sech2_floor_percent (sech2ShapeFloor: the least error any sech^2 reaches on the same
+// samples), or the reference case), profile_<time>.csv (x, detected,
 // solution) for plotTimes, and with writePlots on (the default) error.png, profile_<time>.png and the
 // gnuplot script plots.gp.
 #pragma once

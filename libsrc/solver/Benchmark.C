@@ -96,8 +96,8 @@ int runBenchmark(const BenchmarkOptions& o) {
     const std::string device = cudaDeviceCount() > 0 ? cudaDeviceName() : "none";
     std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
               << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
-    const char* head = "%-8s %2s %9s %9s %-6s %-5s %3s %3s %3s %8s %9s %11s %9s %10s %8s\n";
-    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "thr", "cps", "chk", "wall_s", "ms/step", "ptcl-step/s",
+    const char* head = "%-8s %2s %9s %9s %-6s %-5s %3s %3s %3s %6s %8s %9s %11s %9s %10s %8s\n";
+    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "thr", "cps", "chk", "rows", "wall_s", "ms/step", "ptcl-step/s",
                 "ms/step/M", "pairs/s", "B/ptcl");
     std::ofstream csv;
     if (!o.csv.empty()) {
@@ -105,7 +105,7 @@ int runBenchmark(const BenchmarkOptions& o) {
         csv.open(o.csv, std::ios::app);
         if (!csv) throw FatalError("cannot write " + o.csv);
         if (fresh)
-            csv << "case,dimension,dp,fluid,total,precision,backend,threads,cells_per_support,chunk,steps,wall_s,ms_per_step,particle_steps_per_s,"
+            csv << "case,dimension,dp,fluid,total,precision,backend,threads,cells_per_support,chunk,rows,steps,wall_s,ms_per_step,particle_steps_per_s,"
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
@@ -115,6 +115,7 @@ int runBenchmark(const BenchmarkOptions& o) {
         readSchemes(caseDir, p);
         const std::vector<int> cellChoices = o.cellsPerSupport.empty() ? std::vector<int>{p.cellsPerSupport} : o.cellsPerSupport;
         const std::vector<int> chunkChoices = o.chunks.empty() ? std::vector<int>{p.neighbourChunk} : o.chunks;
+        const std::vector<int> rowChoices = o.cutRows.empty() ? std::vector<int>{p.cutRows} : o.cutRows;
         for (int cells : cellChoices)
             if (cells != 1 && cells != 2) throw FatalError("-cellsPerSupport: expected 1 or 2, got " + std::to_string(cells));
         for (int chunk : chunkChoices)
@@ -122,17 +123,19 @@ int runBenchmark(const BenchmarkOptions& o) {
                 throw FatalError("-chunk: expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) +
                                  ", got " + std::to_string(chunk));
         const std::size_t interactions = countInteractions(made.state, p);
-        struct Row { std::string backend, precision; int cells, chunk, threads; };
+        struct Row { std::string backend, precision; int cells, chunk, cutRows, threads; };
         std::vector<Row> rows;
         for (const std::string& backendName : backends)
             for (const std::string& precision : o.precisions)
                 for (int cells : cellChoices)
                     for (int chunk : chunkChoices)
-                        for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
-                            rows.push_back({backendName, precision, cells, chunk, t});
+                        for (int cut : rowChoices)
+                            for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
+                                rows.push_back({backendName, precision, cells, chunk, cut, t});
         for (const Row& row : rows) {
             p.cellsPerSupport = row.cells;
             p.neighbourChunk = row.chunk;
+            p.cutRows = row.cutRows;
             if (row.threads > 0) omp_set_num_threads(row.threads);
             const Backend backend = row.backend == "cuda" ? Backend::cuda : Backend::cpu;
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
@@ -148,13 +151,14 @@ int runBenchmark(const BenchmarkOptions& o) {
             const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
             const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step
             const double bytes = double(engine->deviceBytes()) / total;
-            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %3d %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+            const char* rowsName = row.cutRows < 0 ? "-" : row.cutRows ? "sphere" : "full";
+            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %3d %3d %6s %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
                         p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.threads, row.cells,
-                        row.chunk, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
+                        row.chunk, rowsName, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
             std::fflush(stdout);
             if (csv)
                 csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << row.precision << ","
-                    << row.backend << "," << row.threads << "," << row.cells << "," << row.chunk << "," << o.steps << ","
+                    << row.backend << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << o.steps << ","
                     << wall << "," << msStep << "," << pps << "," << msStep / (total / 1e6) << "," << interactions << ","
                     << pairsPerSecond << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
         }

@@ -15,6 +15,7 @@ struct BenchmarkOptions {
     std::vector<int> threads;               // empty: all cores
     std::vector<int> cellsPerSupport;       // empty: the case's sphSchemes
     std::vector<int> chunks;                // rates-loop candidate chunk; empty: the case's sphSchemes
+    std::vector<int> cutRows;               // 0 full rows, 1 rows cut to the support sphere; empty: sphSchemes
     int steps = 200;
     std::string csv;
 };

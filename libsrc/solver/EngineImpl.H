@@ -263,7 +263,8 @@ private:
         }
         B::forEach(n_, EvaluateRates<Real, Dim, S>{
                            view(), grid_, cellStart_.data(), s, pair_, wall_, Real(params_.supportRadius() * params_.supportRadius()), gravity_,
-                           params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk});
+                           params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
+                           params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows});
     }
 
     // Walls and each body become a group sorted by the group's own grid: walls on the domain grid, a body

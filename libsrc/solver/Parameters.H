@@ -34,7 +34,9 @@ struct PhysicsParameters {
     double densityBand = 0.5;            // guard: density must stay within rho0 (1 +- band)
     int cellsPerSupport = 2;             // neighbour-grid cells across the support 2h (1 or 2; NOTES: 2 is faster)
     int neighbourChunk = 0;              // candidates tested before their pairs run: 1 = plain loop, 0 = the
-                                         // backend's best (CPU 1, CUDA 16; NOTES: benchmarks)
+                                         // backend's best (CPU 1, CUDA 32; NOTES: benchmarks)
+    int cutRows = -1;                    // rows of cells cut to the support sphere: 1 yes, 0 no (full rows),
+                                         // -1 the backend's best (NOTES: benchmarks)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }

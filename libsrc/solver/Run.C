@@ -163,7 +163,8 @@ int runSolve(const SolveOptions& o) {
         << (total ? engine->deviceBytes() / total : 0) << " bytes/particle" << (o.parallel ? ", rank 0" : "") << ")\n";
     partition->describe(log);
     log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
-        << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n\n";
+        << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n"
+        << std::endl;   // flushed: whoever watches the log (or signals the run) sees that the loop has started
 
     stopSignal = 0;
     std::signal(SIGINT, onSignal);

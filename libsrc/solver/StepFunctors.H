@@ -105,7 +105,8 @@ struct EvaluateRates {
     RepulsiveWall<Real, Dim> wall;
     Real support2;
     Vec<Real, Dim> gravity;
-    int chunk;   // candidates tested before their pairs are evaluated, 1 .. maxNeighbourChunk
+    int chunk;      // candidates tested before their pairs are evaluated, 1 .. maxNeighbourChunk
+    bool cutRows;   // rows of cells cut to the support sphere around the particle (grid/CellGrid.H)
 
     using Particle = typename FluidPair<Real, Dim, S>::Particle;
 
@@ -156,7 +157,7 @@ struct EvaluateRates {
                     pair.accumulate(pi, particle(j), rij, dot(rij, rij), densitySum, diffusionSum, acceleration);
                 }
             }
-        });
+        }, cutRows, pi.x);
 
         const int groups = S::bodies ? s.groups : 1;
         // Fixed walls hold back the hydrostatic pressure, so their strength follows the depth (eps(z));

@@ -8,6 +8,9 @@
 #             CPU rows of this host and the neighbour-search variants;
 #   accuracy: issue 4 (about 7 min): the GPU tests, the run-time-against-error Pareto front to 100k particles,
 #             the seed scheme's points, and the 8 m tank at three resolutions to 4 s;
+#   compare:  a change against the previous build (build-gpu-base): the GPU tests, the application tests, both
+#             builds' 3D rows, the previous build's float GPU tests (where carried) and this build's kernel times
+#             (about 2 min);
 #   stress:   runStress full on the GPU.
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib} and .gpu-libs are carried. gpu.log and
 # results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
@@ -41,7 +44,7 @@ if [ "$mode" != accuracy ]; then
   timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
 fi
 
-if [ "$mode" = quick ] || [ "$mode" = perf ]; then
+if [ "$mode" = quick ] || [ "$mode" = perf ] || [ "$mode" = compare ]; then
   say "application and bad-input tests on the cuda backend"
   SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 fi
@@ -74,6 +77,9 @@ fullRuns() {
 compareBase() {
   [ -x build-gpu-base/bin/sphBenchmark ] || return 0
   say "previous build ($(cat build-gpu-base/VERSION)) against this one, same call"
+  [ -x build-gpu-base/bin/sphGpuTests ] &&
+    LD_LIBRARY_PATH=$PWD/build-gpu-base/lib:$PWD/.gpu-libs timeout 60 build-gpu-base/bin/sphGpuTests \
+      --gtest_filter='GpuCompare.*Float' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|position"
   for b in build-gpu-base build-gpu; do
     echo "-- $b" | tee -a "$log"
     LD_LIBRARY_PATH=$PWD/$b/lib:$PWD/.gpu-libs timeout 60 "$PWD/$b/bin/sphBenchmark" "$@" -csv "$res/benchmark_$b.csv" 2>&1 |
@@ -86,13 +92,28 @@ if [ "$mode" = tiny ]; then   # for a call with about 2 minutes left after the s
   exit 0
 fi
 
+rtve() { local name=$1 limit=$2; shift 2
+  say "run time against error: $name"
+  PATH=$bin:$PATH OUT=$res/$name WORK=/tmp/$name timeout "$limit" tutorials/scottRussellWave2D/runTimeVsError \
+    -backend cuda -precision float "$@" 2>&1 | tee -a "$log" | grep -v "^gnuplot"; }
+kernelTimes() {
+  command -v ncu > /dev/null || return 0
+  say "where a step's time goes: every kernel of 10 steps (5 warm-up + 5), 3D 1M float ${*:-(default search)}"
+  timeout 60 ncu --clock-control none --csv --metrics gpu__time_duration.sum --kernel-name-base demangled \
+    "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda -steps 5 "$@" > "$res/ncu_kernels.csv" 2>&1
+  python3 tests/gpu/kernelTimes.py "$res/ncu_kernels.csv" 10 2>&1 | tee -a "$log"
+}
+
+if [ "$mode" = compare ]; then
+  compareBase -case $db -dp 0.00669,0.00423,0.00266 -backend cuda -precision float -steps 200
+  kernelTimes
+  say "done (compare)"
+  exit 0
+fi
+
 if [ "$mode" = accuracy ]; then
   # Run time against error in the 4 m tank, 1465 to 100k particles (issue 4's Pareto front), then the seed
   # scheme, then the 8 m tank where the wave leaves its tail behind before it is compared (to 4 s).
-  rtve() { local name=$1 limit=$2; shift 2
-    say "run time against error: $name"
-    PATH=$bin:$PATH OUT=$res/$name WORK=/tmp/$name timeout "$limit" tutorials/scottRussellWave2D/runTimeVsError \
-      -backend cuda -precision float "$@" 2>&1 | tee -a "$log" | grep -v "^gnuplot"; }
   rtve rtve 170 -dp "0.0233 0.0158 0.0117 0.0062 0.0045 0.0029" -scheme deltaSPH
   rtve rtveLong 240 -dp "0.005 0.0035 0.0025" -scheme deltaSPH -length 8 -endTime 4 -writeInterval 0.1
   rtve rtveSeed 60 -dp "0.0117 0.0045" -scheme seed
@@ -100,7 +121,7 @@ if [ "$mode" = accuracy ]; then
   exit 0
 fi
 
-compareBase -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 300
+compareBase -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,32 -steps 300
 if [ "$mode" = quick ]; then
   say "benchmark (quick)"
   bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
@@ -111,7 +132,7 @@ fi
 
 # perf, ordered by what matters most, so that a call cut short by its limit still returns the first parts:
 # the tables, the targets' full runs, what bounds the rates kernel, 4M; then the rest.
-say "benchmark: GPU, 1000 steps, the default neighbour search (cells of h, chunk 16)"
+say "benchmark: GPU, 1000 steps, the default neighbour search (cells of h, chunk 32)"
 timeout 40 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
 
@@ -119,8 +140,8 @@ fullRuns float
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$res/log.sphSolve.scottRussell.float" 2>/dev/null
 
 if command -v ncu > /dev/null; then
-  say "ncu: the rates kernel's limits, 3D 1M float (cells of 2h, plain loop; the default: cells of h, chunk 16)"
-  for variant in "1 1" "2 16"; do
+  say "ncu: the rates kernel's limits, 3D 1M float (cells of 2h, plain loop; the default: cells of h, chunk 32)"
+  for variant in "1 1" "2 32"; do
     set -- $variant
     echo "== ncu rates kernel, cellsPerSupport $1, chunk $2" >> "$res/ncu_rates.txt"
     timeout 45 ncu --clock-control none --kernel-name-base demangled --kernel-name regex:EvaluateRates --launch-skip 4 \
@@ -132,12 +153,7 @@ if command -v ncu > /dev/null; then
     "$res/ncu_rates.txt" | tee -a "$log"
 fi
 
-if command -v ncu > /dev/null; then
-  say "where a step's time goes: every kernel of 10 steps (5 warm-up + 5), 3D 1M float, default search"
-  timeout 60 ncu --clock-control none --csv --metrics gpu__time_duration.sum --kernel-name-base demangled \
-    "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda -steps 5 > "$res/ncu_kernels.csv" 2>&1
-  python3 tests/gpu/kernelTimes.py "$res/ncu_kernels.csv" 10 2>&1 | tee -a "$log"
-fi
+kernelTimes
 
 say "benchmark: GPU, 4M particles, 200 steps"
 timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"

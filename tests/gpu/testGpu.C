@@ -45,8 +45,10 @@ FieldError compare(const CaseState& a, const CaseState& b, const PhysicsParamete
 
 // decomposed: the engine calls a decomposed run makes (parallel/SlabPartition.C) without MPI: the
 // fluid beyond mid-tank marked as ghosts (ids -(id + 1): left out of the maxima and the guards) and
-// the fluid replaced after every step by what was downloaded (replaceFluid).
-FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBytes, int steps, bool decomposed = false) {
+// the fluid replaced after every step by what was downloaded (replaceFluid). gpuCutRows: the device's rows of
+// cells (PhysicsParameters::cutRows; the CPU keeps its own choice).
+FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBytes, int steps, bool decomposed = false,
+                         int gpuCutRows = -1) {
     sphtest::TempDir dir("gpu_" + tutorial);
     sphtest::copyTutorial(tutorial, dir.path, 1, 1);
     MadeCase made = makeCase(dir.path, dp);
@@ -60,7 +62,9 @@ FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBy
     TimeStepControl control;
     control.maxDeltaT = 2e-5;  // the same dt on both sides (below the CFL limit), so trajectories compare
     for (auto [backend, state] : {std::pair{Backend::cpu, &cpu}, std::pair{Backend::cuda, &gpu}}) {
-        auto engine = makeEngine(backend, precisionBytes, made.parameters);
+        PhysicsParameters p = made.parameters;
+        if (backend == Backend::cuda) p.cutRows = gpuCutRows;
+        auto engine = makeEngine(backend, precisionBytes, p);
         engine->upload(*state);
         if (decomposed) engine->setDecomposed([](double&, double&) {});
         for (int n = 0; n < steps; ++n) {
@@ -81,13 +85,14 @@ FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBy
 
 // Runs both backends and checks each field against its bound.
 void expectClose(const std::string& tutorial, double dp, int precisionBytes, double positionBound,
-                 double velocityBound, double densityBound) {
-    const FieldError e = cpuAgainstGpu(tutorial, dp, precisionBytes, 200);
+                 double velocityBound, double densityBound, int gpuCutRows = -1) {
+    const FieldError e = cpuAgainstGpu(tutorial, dp, precisionBytes, 200, false, gpuCutRows);
     EXPECT_LT(e.position, positionBound);
     EXPECT_LT(e.velocity, velocityBound);
     EXPECT_LT(e.density, densityBound);
-    std::printf("%s %s, 200 steps: position %.3g velocity %.3g density %.3g\n", tutorial.c_str(),
-                precisionBytes == 4 ? "float" : "double", e.position, e.velocity, e.density);
+    std::printf("%s %s%s, 200 steps: position %.3g velocity %.3g density %.3g\n", tutorial.c_str(),
+                precisionBytes == 4 ? "float" : "double", gpuCutRows == 1 ? " (GPU rows cut to the support)" : "",
+                e.position, e.velocity, e.density);
 }
 
 } // namespace
@@ -100,6 +105,14 @@ TEST(GpuCompare, ScottRussellDouble) {
 TEST(GpuCompare, DamBreakDouble) {
     REQUIRE_GPU();
     expectClose("damBreak3D", 0.03, 8, 1e-10, 1e-10, 1e-10);
+}
+
+// Rows cut to the support sphere on the device visit the same pairs in the same order as the CPU's full
+// rows: the double bound holds.
+TEST(GpuCompare, CutRowsMatchTheCpu) {
+    REQUIRE_GPU();
+    expectClose("scottRussellWave2D", 0.01, 8, 1e-10, 1e-10, 1e-10, 1);
+    expectClose("damBreak3D", 0.03, 8, 1e-10, 1e-10, 1e-10, 1);
 }
 
 // Float: the two backends round differently (fused multiply-adds on the device), and the differences

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 #include "bodies/BodyMotion.H"
 #include "solver/Engine.H"
 
@@ -233,8 +235,9 @@ TEST(Engine, FloatPositionsTakeSmallStepsFarFromTheOrigin) {
     }
 }
 
-// The chunked rates loop (the GPU's default, 16) only regroups the plain loop's candidates: the same pairs
-// in the same order, so every chunk gives the plain loop's result bit for bit, with cells of h and of 2h.
+// The chunked rates loop (the GPU's default, 32) only regroups the plain loop's candidates, and rows cut to
+// the support sphere only drop candidates outside it: the same pairs in the same order, so every variant
+// gives the plain loop's result bit for bit, with cells of h and of 2h.
 TEST(Engine, ChunkedRatesLoopEqualsThePlainLoop) {
     for (int dim : {2, 3})
         for (int cellsPerSupport : {1, 2}) {
@@ -242,8 +245,9 @@ TEST(Engine, ChunkedRatesLoopEqualsThePlainLoop) {
             p.densityDiffusion = "deltaSPH";
             p.cellsPerSupport = cellsPerSupport;
             CaseState plain = freeBlock(dim, dim == 2 ? 24 : 9, 5);
-            auto run = [&](CaseState& s, int chunk) {
+            auto run = [&](CaseState& s, int chunk, int cutRows) {
                 p.neighbourChunk = chunk;
+                p.cutRows = cutRows;
                 TimeStepControl control;
                 auto engine = makeHostEngine(2, p);
                 engine->upload(s);
@@ -251,15 +255,15 @@ TEST(Engine, ChunkedRatesLoopEqualsThePlainLoop) {
                 engine->download(s);
             };
             const CaseState initial = plain;
-            run(plain, 1);
-            for (int chunk : {5, 16, 32}) {
-                CaseState chunked = initial;
-                run(chunked, chunk);
-                const std::string where = std::to_string(dim) + "D, cells of support/" +
-                                          std::to_string(cellsPerSupport) + ", chunk " + std::to_string(chunk);
-                EXPECT_EQ(chunked.position[0], plain.position[0]) << where;
-                EXPECT_EQ(chunked.velocity[dim - 1], plain.velocity[dim - 1]) << where;
-                EXPECT_EQ(chunked.density, plain.density) << where;
+            run(plain, 1, 0);
+            for (const auto& [chunk, cutRows] : std::vector<std::pair<int, int>>{{5, 0}, {16, 0}, {32, 0}, {1, 1}, {32, 1}}) {
+                CaseState variant = initial;
+                run(variant, chunk, cutRows);
+                const std::string where = std::to_string(dim) + "D, cells of support/" + std::to_string(cellsPerSupport) +
+                                          ", chunk " + std::to_string(chunk) + (cutRows ? ", rows cut" : "");
+                EXPECT_EQ(variant.position[0], plain.position[0]) << where;
+                EXPECT_EQ(variant.velocity[dim - 1], plain.velocity[dim - 1]) << where;
+                EXPECT_EQ(variant.density, plain.density) << where;
             }
             EXPECT_NE(plain.density, initial.density);
         }

@@ -1,5 +1,6 @@
 // The cell list finds exactly the pairs that brute force finds, in 2D and 3D, including particles on
-// cell faces and particles outside the grid (clamped into the edge cells).
+// cell faces and particles outside the grid (clamped into the edge cells), with full rows of cells and
+// with rows cut to the support sphere, in double and in float far from the origin.
 #include <gtest/gtest.h>
 #include <array>
 #include <random>
@@ -10,19 +11,26 @@
 
 using namespace sph;
 
-template <int Dim>
-void checkAgainstBruteForce(int n, unsigned seed, int cellsPerSupport) {
+// Particles in [offset - 0.1, offset + 1.1]^Dim (some outside the grid over [offset, offset + 1]).
+template <int Dim, class Real = double>
+void checkAgainstBruteForce(int n, unsigned seed, int cellsPerSupport, bool cutRows = false, double offset = 0) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> uniform(-0.1, 1.1);  // some particles outside [0, 1]
-    const double h = 0.04, support = 2 * h;
-    std::vector<Vec<double, Dim>> x(n);
+    const double h = 0.04;
+    const Real support = Real(2 * h);
+    std::vector<Vec<Real, Dim>> x(n);
     for (auto& p : x)
-        for (int d = 0; d < Dim; ++d) p[d] = uniform(rng);
+        for (int d = 0; d < Dim; ++d) p[d] = Real(offset + uniform(rng));
     // A few particles exactly on cell faces.
     for (int i = 0; i < 10; ++i)
-        for (int d = 0; d < Dim; ++d) x[i][d] = support * (i % 5);
-    const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
-    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(lo, hi, support, cellsPerSupport);
+        for (int d = 0; d < Dim; ++d) x[i][d] = Real(offset + 2 * h * (i % 5));
+    const double lo[3] = {offset, offset, offset}, hi[3] = {offset + 1, offset + 1, offset + 1};
+    const CellGrid<Real, Dim> grid = CellGrid<Real, Dim>::forSupport(lo, hi, 2 * h, cellsPerSupport);
+    auto inGrid = [&](const Vec<Real, Dim>& p) {
+        for (int d = 0; d < Dim; ++d)
+            if (p[d] < Real(offset) || p[d] > Real(offset + 1)) return false;
+        return true;
+    };
     std::vector<int> cell(n);
     for (int i = 0; i < n; ++i) cell[i] = grid.clampedIndex(x[i]);
     HostBackend::Array<int> order, cellStart;
@@ -42,26 +50,21 @@ void checkAgainstBruteForce(int n, unsigned seed, int cellsPerSupport) {
         grid.forNeighbourRanges(c, cellStart.data(), [&](int begin, int end) {
             for (int k = begin; k < end; ++k) {
                 const int j = order.data()[k];
-                const Vec<double, Dim> r = x[i] - x[j];
+                const Vec<Real, Dim> r = x[i] - x[j];
                 if (j != i && dot(r, r) < support * support) found.insert({i, j});
             }
-        });
+        }, cutRows, x[i]);
     }
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
-            const Vec<double, Dim> r = x[i] - x[j];
+            const Vec<Real, Dim> r = x[i] - x[j];
             // Particles outside the grid are clamped into edge cells: brute force counts them the same
-            // way only when both are inside, so compare on pairs with both particles in [0, 1].
-            bool inside = true;
-            for (int d = 0; d < Dim; ++d) inside = inside && x[i][d] >= 0 && x[i][d] <= 1 && x[j][d] >= 0 && x[j][d] <= 1;
-            if (j != i && inside && dot(r, r) < support * support) expected.insert({i, j});
+            // way only when both are inside, so compare on pairs with both particles in the grid.
+            if (j != i && inGrid(x[i]) && inGrid(x[j]) && dot(r, r) < support * support) expected.insert({i, j});
         }
     std::set<std::pair<int, int>> foundInside;
     for (const auto& pr : found) {
-        bool inside = true;
-        for (int d = 0; d < Dim; ++d)
-            inside = inside && x[pr.first][d] >= 0 && x[pr.first][d] <= 1 && x[pr.second][d] >= 0 && x[pr.second][d] <= 1;
-        if (inside) foundInside.insert(pr);
+        if (inGrid(x[pr.first]) && inGrid(x[pr.second])) foundInside.insert(pr);
         // Symmetric: i finds j exactly when j finds i (momentum conservation depends on it).
         EXPECT_TRUE(found.count({pr.second, pr.first})) << pr.first << " " << pr.second;
     }
@@ -73,6 +76,36 @@ TEST(NeighbourGrid, EqualsBruteForce2D) { checkAgainstBruteForce<2>(3000, 1, 1);
 TEST(NeighbourGrid, EqualsBruteForce3D) { checkAgainstBruteForce<3>(4000, 2, 1); }
 TEST(NeighbourGrid, HalfSupportCellsEqualBruteForce2D) { checkAgainstBruteForce<2>(3000, 3, 2); }
 TEST(NeighbourGrid, HalfSupportCellsEqualBruteForce3D) { checkAgainstBruteForce<3>(4000, 4, 2); }
+TEST(NeighbourGrid, RowsCutToTheSupportEqualBruteForce) {
+    checkAgainstBruteForce<2>(3000, 5, 2, true);
+    checkAgainstBruteForce<3>(4000, 6, 2, true);
+    checkAgainstBruteForce<3>(4000, 7, 1, true);
+}
+TEST(NeighbourGrid, RowsCutToTheSupportEqualBruteForceInFloatFarFromTheOrigin) {
+    checkAgainstBruteForce<2, float>(3000, 8, 2, true, 4.0);
+    checkAgainstBruteForce<3, float>(4000, 9, 2, true, 4.0);
+}
+
+// Cut rows visit about 2/3 of the cells of the full rows around a point (3D, half-support cells): the
+// cells the support sphere reaches, found by sampling points over a cell.
+TEST(NeighbourGrid, RowsCutToTheSupportVisitTwoThirdsOfTheCells) {
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+    const CellGrid<double, 3> grid = CellGrid<double, 3>::forSupport(lo, hi, 0.1, 2);
+    std::vector<int> start(grid.cellCount() + 1);
+    for (std::size_t k = 0; k < start.size(); ++k) start[k] = static_cast<int>(k);  // one per cell
+    std::mt19937 rng(10);
+    std::uniform_real_distribution<double> inCell(0, 1);
+    const int centre[3] = {10, 10, 10};
+    double cells = 0;
+    const int samples = 2000;
+    for (int k = 0; k < samples; ++k) {
+        Vec<double, 3> x;
+        for (int d = 0; d < 3; ++d) x[d] = (centre[d] + inCell(rng)) / grid.invCellSize;
+        grid.forNeighbourRanges(centre, start.data(), [&](int begin, int end) { cells += end - begin; }, true, x);
+    }
+    EXPECT_GT(cells / samples, 0.6 * 125);
+    EXPECT_LT(cells / samples, 0.72 * 125);
+}
 
 TEST(NeighbourGrid, RowsAreContiguousRanges) {
     const double lo[3] = {0, 0, 0}, hi[3] = {1, 0.5, 0.25};

@@ -112,7 +112,11 @@ TEST(SolitaryWave, ShapeFloorSeparatesTheShapeFromTheFit) {
     }
     const double fitError = sph::relativeError(y, eta);
     EXPECT_GT(fitError, 3.0);
-    EXPECT_LT(sph::sech2ShapeFloor(fitted, wide), 0.05);
+    const sph::ShapeFloor wideFloor = sph::sech2ShapeFloor(fitted, wide);
+    EXPECT_LT(wideFloor.percent, 0.05);
+    // ... and it finds the width: 1.2 times Eq. 13's for the amplitude 0.06 m.
+    EXPECT_NEAR(eq13.inverseLength() / wideFloor.inverseLength, 1.2, 1e-3);
+    EXPECT_NEAR(wideFloor.amplitude, 0.06, 1e-5);
     // An asymmetric wave (the back face steeper, as the runs show): no sech^2 follows it, the floor stays
     // above zero and below the fitted Eq. 13's error.
     std::vector<sph::ElevationSample> skewed;
@@ -128,7 +132,7 @@ TEST(SolitaryWave, ShapeFloorSeparatesTheShapeFromTheFit) {
         y.push_back(fittedSkewed.elevation(e.x));
         eta.push_back(e.eta);
     }
-    const double floor = sph::sech2ShapeFloor(fittedSkewed, skewed);
+    const double floor = sph::sech2ShapeFloor(fittedSkewed, skewed).percent;
     EXPECT_GT(floor, 1.0);
     EXPECT_LE(floor, sph::relativeError(y, eta) + 1e-9);
 }
@@ -187,7 +191,7 @@ TEST(SolitaryWave, SphErrorOnExactSurfaceIsZeroAndPlots) {
     EXPECT_NE(r.output.find("over 1 times in [0, 0]"), std::string::npos) << r.output;
     const std::string out = s.c + "/postProcessing/sphError/";
     const std::string csv = readFile(out + "error.csv");
-    EXPECT_EQ(csv.rfind("time,error_percent,samples,amplitude,crest,amplitude_source,crest_source,sech2_floor_percent\n", 0), 0u) << csv;
+    EXPECT_EQ(csv.rfind("time,error_percent,samples,amplitude,crest,amplitude_source,crest_source,sech2_width_over_eq13,sech2_floor_percent\n", 0), 0u) << csv;
     EXPECT_NE(csv.find(",41,"), std::string::npos) << csv;  // the 41 upward-facing samples only
     EXPECT_NE(csv.find("fitted,fitted"), std::string::npos) << csv;
     std::istringstream rows(csv);

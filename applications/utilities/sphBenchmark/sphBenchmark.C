@@ -11,7 +11,7 @@ Description
 
 Usage
     sphBenchmark -case dir [-dp 0.02,0.01] [-precision float,double] [-backend cpu,cuda]
-                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-steps 200] [-csv file]
+                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-steps 200] [-csv file]
 \*---------------------------------------------------------------------------*/
 #include "caseio/ArgList.H"
 #include "core/FatalError.H"
@@ -25,6 +25,7 @@ static int sphBenchmark(int argc, char** argv) {
                              {"threads", "list", "OpenMP thread counts for the cpu backend (default: all cores)"},
                              {"cellsPerSupport", "list", "Neighbour-grid cells across the support, 1 and/or 2 (default: sphSchemes)"},
                              {"chunk", "list", "Candidates tested before their pairs run, 1 to 32 (default: sphSchemes)"},
+                             {"rows", "list", "Rows of cells: full, sphere (cut to the support; default: sphSchemes)"},
                              {"steps", "n", "Timed steps per configuration (default 200)"},
                              {"csv", "file", "Append the rows to this CSV file"}});
     sph::BenchmarkOptions o;
@@ -36,6 +37,11 @@ static int sphBenchmark(int argc, char** argv) {
     if (args.found("cellsPerSupport"))
         for (double c : sph::parseList(args.value("cellsPerSupport"))) o.cellsPerSupport.push_back(int(c));
     if (args.found("chunk")) for (double c : sph::parseList(args.value("chunk"))) o.chunks.push_back(int(c));
+    if (args.found("rows"))
+        for (const std::string& w : sph::parseWords(args.value("rows"))) {
+            if (w != "full" && w != "sphere") throw sph::FatalError("-rows: expected full or sphere, got '" + w + "'");
+            o.cutRows.push_back(w == "sphere" ? 1 : 0);
+        }
     if (args.found("steps")) o.steps = static_cast<int>(args.scalar("steps"));
     if (args.found("csv")) o.csv = args.value("csv");
     return sph::runBenchmark(o);
