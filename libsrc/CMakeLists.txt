@@ -14,7 +14,10 @@ set_source_files_properties(${SPH_SOURCES} PROPERTIES LANGUAGE CXX)
 if(SPH_HAVE_CUDA)
   add_library(sph SHARED ${SPH_SOURCES} ${SPH_CUDA_SOURCES})
   target_compile_definitions(sph PUBLIC SPH_HAVE_CUDA=1)
-  target_compile_options(sph PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr -lineinfo -Xptxas=-v>)
+  # Float division and square root by the hardware's approximations (a few ulp; double is unaffected):
+  # 5 % off the 1M- and 4M-particle 3D float steps on an H100, the CPU = GPU float bounds still hold (NOTES).
+  target_compile_options(sph PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr -lineinfo -Xptxas=-v
+                                     --prec-div=false --prec-sqrt=false>)
   target_link_libraries(sph PRIVATE CUDA::cudart)
   set_target_properties(sph PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
 else()
