@@ -198,6 +198,8 @@ TEST(BadInput, UnknownKeywordAndBadValue) {
     expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "cellsPerSupport", "expected 1 or 2, got 3"});
     writeFile(t.c + "/system/sphSchemes", schemes + "neighbourSearch { chunk 33; }\n");
     expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "chunk", "got 33"});
+    writeFile(t.c + "/system/sphSchemes", schemes + "neighbourSearch { rows circle; }\n");
+    expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "rows", "circle", "full or sphere"});
     writeFile(t.c + "/system/sphSchemes", schemes + "repulsiveCoeffs { coefficient 1; strength stiff; }\n");
     expectRejected(runApp("sphSolve", "-case " + t.c), {"system/sphSchemes:", "strength", "soundSpeed or hydrostatic"});
     EXPECT_EQ(resultsDigest(t.c), before);
