@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|quick|perf|accuracy|stress] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -49,7 +49,9 @@ if [ "$mode" = quick ] || [ "$mode" = perf ] || [ "$mode" = compare ]; then
   SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 fi
 
-bench() { "$bin/sphBenchmark" "$@" -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
+# bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
+bench() { local limit=$1; shift
+  timeout "$limit" "$bin/sphBenchmark" "$@" -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
 sr=tutorials/scottRussellWave2D
 db=tutorials/damBreak3D
 # -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
@@ -88,7 +90,7 @@ compareBase() {
 }
 if [ "$mode" = tiny ]; then   # for a call with about 2 minutes left after the start
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
-  bench -case $sr -dp 0.0062 -backend cuda -precision float -steps 1000
+  bench 30 -case $sr -dp 0.0062 -backend cuda -precision float -steps 1000
   exit 0
 fi
 
@@ -124,8 +126,8 @@ fi
 compareBase -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,32 -steps 300
 if [ "$mode" = quick ]; then
   say "benchmark (quick)"
-  bench -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
-  bench -case $db -dp 0.0134,0.00423 -backend cuda -steps 200
+  bench 30 -case $sr -dp 0.0233,0.0062 -backend cuda -steps 500
+  bench 60 -case $db -dp 0.0134,0.00423 -backend cuda -steps 200
   fullRuns float
   exit 0
 fi
@@ -133,8 +135,8 @@ fi
 # perf, ordered by what matters most, so that a call cut short by its limit still returns the first parts:
 # the tables, the targets' full runs, what bounds the rates kernel, 4M; then the rest.
 say "benchmark: GPU, 1000 steps, the default neighbour search (cells of h, chunk 32)"
-timeout 40 "$bin/sphBenchmark" -case $sr -dp $srDp -backend cuda -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 60 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+bench 40 -case $sr -dp $srDp -backend cuda -steps 1000
+bench 60 -case $db -dp 0.0134,0.00669,0.00423 -backend cuda -steps 1000
 
 fullRuns float
 cp /tmp/full_scottRussellWave2D_float/log.sphSolve "$res/log.sphSolve.scottRussell.float" 2>/dev/null
@@ -156,7 +158,7 @@ fi
 kernelTimes
 
 say "benchmark: GPU, 4M particles, 200 steps"
-timeout 50 "$bin/sphBenchmark" -case $db -dp 0.00266 -backend cuda -steps 200 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+bench 50 -case $db -dp 0.00266 -backend cuda -steps 200
 
 fullRuns double
 for name in scottRussellWave2D damBreak3D; do
@@ -166,11 +168,11 @@ for name in scottRussellWave2D damBreak3D; do
 done
 
 say "benchmark: CPU on this machine, 1 core and all cores"
-timeout 25 "$bin/sphBenchmark" -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 30 "$bin/sphBenchmark" -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+bench 25 -case $sr -dp 0.0233,0.0062 -backend cpu -threads 1,$(nproc) -steps 50
+bench 30 -case $db -dp 0.0134,0.00669 -backend cpu -precision float -threads 1,$(nproc) -steps 5
 
-say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (plain loop) to 32"
-timeout 20 "$bin/sphBenchmark" -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,16 -steps 1000 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
-timeout 40 "$bin/sphBenchmark" -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 2 -chunk 8,32 -steps 300 -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"
+say "neighbour-search variants: cells of 2h or h (cps 1, 2), chunk 1 (the plain loop), 8, 16 and 32 (the default)"
+bench 20 -case $sr -dp 0.0062 -backend cuda -precision float -cellsPerSupport 1,2 -chunk 1,32 -steps 1000
+bench 40 -case $db -dp 0.00423 -backend cuda -precision float -cellsPerSupport 2 -chunk 8,16 -steps 300
 
 say "done (perf)"
