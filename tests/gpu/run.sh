@@ -112,18 +112,16 @@ rtve() { local name=$1 limit=$2; shift 2
   say "run time against error: $name"
   PATH=$bin:$PATH OUT=$res/$name WORK=/tmp/$name timeout "$limit" tutorials/scottRussellWave2D/runTimeVsError \
     -backend cuda -precision float "$@" 2>&1 | tee -a "$log" | grep -v "^gnuplot"; }
-# sphError against another solitary-wave theory on runTimeVsError's kept runs, each through a view (its times and
-# surfaces linked, its own sphErrorDict), so the runs' Eq. 13 results stay as they are.
+# sphError against another solitary-wave theory on runTimeVsError's kept runs (/tmp/NAME), each through a view
+# (etc/RunFunctions caseView: its times and surfaces linked, its own sphErrorDict), so the runs' Eq. 13 results stay.
 retheory() { local name=$1 theory=$2
+  SPH_BUILD_DIR=$PWD/build-gpu . etc/RunFunctions
   say "$name against the $theory solitary wave"
   for run in /tmp/$name/dp*; do
     case $run in *.vs_finest|*.firstOrder|*.thirdOrder) continue ;; esac
     [ -d "$run/postProcessing/sphSurface" ] || continue
     view=$run.$theory
-    rm -rf "$view" && mkdir -p "$view/postProcessing" && cp -r "$run/system" "$run/constant" "$view"/
-    ln -s "$run"/[0-9]* "$view"/ && ln -s "$run/postProcessing/sphSurface" "$view/postProcessing/"
-    grep -qE "^ *theory " "$view/system/sphErrorDict" ||
-      sed -i -E "/^solitaryWaveCoeffs/,/\{/ s/\{/{\n    theory firstOrder;/" "$view/system/sphErrorDict"
+    caseView "$run" "$view" || continue
     sed -i -E "s/^( *theory +)[A-Za-z]+;/\1$theory;/" "$view/system/sphErrorDict"
     "$bin/sphError" -case "$view" > "$view/log.sphError" 2>&1 &&
       cp "$view/postProcessing/sphError/error.csv" "$res/$name/$(basename "$run").$theory.error.csv"
