@@ -9,6 +9,7 @@
 #include "core/FatalError.H"
 #include "core/Text.H"
 #include "dictionary/Dictionary.H"
+#include "post/HydrostaticPressure.H"
 #include "post/Plot.H"
 #include "post/ReferenceRun.H"
 #include "post/SurfaceOutput.H"
@@ -70,14 +71,10 @@ void readCrest(const Dictionary& d, SolitaryWaveModel& m) {
 
 const char* source(bool fitted) { return fitted ? "fitted" : "given"; }
 
-// The keywords every solution's coefficients share: which samples, where, from when.
+// The keywords the free-surface solutions' coefficients share: which samples, where, from when.
 void readSampling(const Dictionary& c, SurfaceErrorSettings& s) {
-    const std::vector<double> window = c.vector("window", 2);
-    if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
-    s.window[0] = window[0];
-    s.window[1] = window[1];
+    readWindowAndStartTime(c, s);
     s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
-    s.startTime = c.scalar("startTime");
     s.surface = c.word("surface", {"particles", "elevation"});
 }
 
@@ -162,14 +159,22 @@ SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
 
 } // namespace
 
+void readWindowAndStartTime(const Dictionary& c, SurfaceErrorSettings& s) {
+    const std::vector<double> window = c.vector("window", 2);
+    if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
+    s.window[0] = window[0];
+    s.window[1] = window[1];
+    s.startTime = c.scalar("startTime");
+}
+
 SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     SurfaceErrorSettings s;
     s.dictPath = caseDir + "/system/sphErrorDict";
     const Dictionary dict = Dictionary::readFile(s.dictPath);
-    dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs", "referenceRunCoeffs"});
-    s.solution = dict.word("solution", {"solitaryWave", "referenceRun"});
+    dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs", "referenceRunCoeffs", "hydrostaticCoeffs"});
+    s.solution = dict.word("solution", {"solitaryWave", "referenceRun", "hydrostatic"});
     const PhysicsParameters p = readPhysics(caseDir);
-    if (p.dimension != 2)
+    if (p.dimension != 2 && s.solution != "hydrostatic")
         dict.fail("solution", (s.solution == "solitaryWave" ? "solitaryWave is a 2D solution (seed Eq. 13)"
                                                             : "referenceRun compares the elevation profiles of 2D runs") +
                                   std::string(", but this case is ") + std::to_string(p.dimension) +
@@ -179,12 +184,17 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     s.plotTimesLine = dict.lineOf("plotTimes");
     const Dictionary& coeffs = dict.subDict(s.solution + "Coeffs");
     if (s.solution == "solitaryWave") readSolitaryWaveCoeffs(dict, coeffs, p, s);
+    else if (s.solution == "hydrostatic") readHydrostaticCoeffs(dict, coeffs, p, s);
     else readReferenceRunCoeffs(coeffs, caseDir, p, s);
     return s;
 }
 
 std::string describe(const SurfaceErrorSettings& s) {
     std::string line = "solution " + s.solution;
+    if (s.solution == "hydrostatic")
+        return line + ", level " + (s.fitLevel ? std::string("fitted") : number(s.stillWaterLevel) + " m") +
+               ", the fluid particles' pressure in x = [" +
+               number(s.window[0]) + ", " + number(s.window[1]) + "]";
     if (s.solution == "referenceRun")
         line += " (case " + s.reference.name + ")";
     else
@@ -227,7 +237,9 @@ void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wa
 
 SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector<TimeDirectory>& selected,
                                    const SurfaceErrorSettings& s, std::ostream& log) {
-    const SolutionKind kind = s.solution == "referenceRun" ? referenceRunSolution(s) : solitaryWaveSolution(s);
+    const SolutionKind kind = s.solution == "referenceRun"  ? referenceRunSolution(s)
+                              : s.solution == "hydrostatic" ? hydrostaticSolution(caseDir, s, readPhysics(caseDir))
+                                                            : solitaryWaveSolution(s);
     std::vector<TimeDirectory> times;
     for (const TimeDirectory& t : selected)
         if (t.value >= s.startTime || sameTime(t.value, s.startTime)) times.push_back(t);
@@ -264,10 +276,10 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     csv << (kind.shapeFloor ? ",sech2_floor_percent\n" : "\n");
     std::vector<PlotFigure> figures;
     for (const TimeDirectory& t : times) {
-        std::vector<ElevationSample> samples = surfaceSamples(caseDir, t, s);
+        std::vector<ElevationSample> samples = kind.samples ? kind.samples(t) : surfaceSamples(caseDir, t, s);
         if (samples.empty())
-            throw FatalError("time " + t.name + ": no surface samples in the window (" + number(s.window[0]) + " " +
-                             number(s.window[1]) + ") of " + s.dictPath);
+            throw FatalError("time " + t.name + ": no " + (kind.samples ? "fluid particles" : "surface samples") +
+                             " in the window (" + number(s.window[0]) + " " + number(s.window[1]) + ") of " + s.dictPath);
         const TimeComparison c = kind.compare(t, std::move(samples));
         std::vector<double> detected;
         for (const ElevationSample& e : c.samples) detected.push_back(e.eta);
@@ -287,7 +299,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
         if (std::none_of(plotted.begin(), plotted.end(), [&](const TimeDirectory& p) { return p.name == t.name; }))
             continue;
         std::ostringstream profile;
-        profile << "x,detected_elevation," << kind.profileColumn << "\n";
+        profile << kind.sampleColumns[0] << "," << kind.sampleColumns[1] << "," << kind.profileColumn << "\n";
         for (std::size_t i = 0; i < c.samples.size(); ++i)
             profile << number(c.samples[i].x) << "," << number(detected[i]) << "," << number(c.solution[i]) << "\n";
         const std::string base = summary.outputDir + "/profile_" + t.name;
@@ -295,10 +307,10 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
         figures.push_back({base + ".png",
                            "t = " + t.name + " s: error " + number(std::round(row.error * 100) / 100) + " %, " +
                                c.description,
-                           "x [m]",
-                           "elevation above still water [m]",
+                           kind.sampleAxis,
+                           kind.valueAxis,
                            {{base + ".csv", 1, 3, kind.curveTitle, "lines lw 2 lc rgb 'black'"},
-                            {base + ".csv", 1, 2, "detected free surface", "points pt 7 ps 0.5 lc rgb 'blue'"}}});
+                            {base + ".csv", 1, 2, kind.detectedTitle, "points pt 7 ps 0.5 lc rgb 'blue'"}}});
     }
     double sum = 0, floorSum = 0;
     for (const SurfaceErrorRow& r : summary.rows) {
@@ -312,7 +324,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     if (s.writePlots) {
         figures.insert(figures.begin(),
                        {summary.outputDir + "/error.png",
-                        "Relative error of the free surface (seed Eq. 15), mean " +
+                        kind.errorTitle + ", mean " +
                             number(std::round(summary.meanError * 100) / 100) + " %",
                         "t [s]",
                         "relative error [%]",

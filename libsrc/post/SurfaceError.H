@@ -28,13 +28,17 @@
 // samples outside the first and last centre are dropped. Each run's elevations are measured from its
 // own still-water level (constant/particleProperties), as depth case does.
 //
+// solution hydrostatic (2D and 3D): the fluid particles' pressure against still water's
+// (post/HydrostaticPressure.H), for a tank that should be at rest.
+//
 // Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, then the solution's
 // columns: a, x_c and how each was obtained, the width of the sech^2 of least error over Eq. 13's for its
 // amplitude (Eq. 13's whatever the theory), and sech2_floor_percent (sech2ShapeFloor: the least error any sech^2 reaches on the same
-// samples), or the reference case), profile_<time>.csv (x, detected,
+// samples), or the reference case, or the hydrostatic level), profile_<time>.csv (x or height, detected,
 // solution) for plotTimes, and with writePlots on (the default) error.png, profile_<time>.png and the
 // gnuplot script plots.gp.
 #pragma once
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -43,6 +47,8 @@
 #include "post/SolitaryWave.H"
 
 namespace sph {
+
+class Dictionary;
 
 // Seed Eq. 15 in percent; the lists are paired by index. Zero analytic heights everywhere, or lists of
 // different lengths, are an error.
@@ -59,13 +65,15 @@ struct ReferenceCase {
 
 struct SurfaceErrorSettings {
     std::string dictPath;
-    std::string solution;                 // solitaryWave | referenceRun
+    std::string solution;                 // solitaryWave | referenceRun | hydrostatic
     // solitaryWave: the solution; referenceRun: the wave fitted to the reference for crestWindow.
     SolitaryWaveModel wave;
     ReferenceCase reference;              // referenceRun only
     std::string surface = "particles";    // particles | elevation
     double heightOffset = 0;
-    double stillWaterLevel = 0;           // height of the still water (elevations are measured from it)
+    double stillWaterLevel = 0;           // height of the still water (elevations are measured from it;
+                                          // hydrostatic: the level its pressure is zero at)
+    bool fitLevel = false;                // hydrostatic: the level fitted at each time
     double window[2] = {0, 0};
     // crestWindow n: Eq. 15 only where |x - x_c| <= n / k, k Eq. 13's for the fitted amplitude whatever the
     // theory, the body of the wave (sech^2(n) of the amplitude at the edges); 0: the whole window.
@@ -78,6 +86,8 @@ struct SurfaceErrorSettings {
 
 // system/sphErrorDict, checked against the case (a 2D-only solution in a 3D case is an error).
 SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir);
+// The keywords window (xMin xMax) and startTime of a solution's coefficients.
+void readWindowAndStartTime(const Dictionary& coeffs, SurfaceErrorSettings& s);
 // One line for the log: the solution and how it is sampled (the theory and the fitted or given amplitude and
 // crest for solitaryWave, the reference case for referenceRun).
 std::string describe(const SurfaceErrorSettings& settings);
@@ -114,11 +124,18 @@ struct TimeComparison {
     std::string description;
 };
 
-// What one kind of solution brings to the comparison loop that every kind shares.
+// What one kind of solution brings to the comparison loop that every kind shares. The defaults are the
+// free surface's; hydrostatic (HydrostaticPressure.H) compares pressures against heights instead.
 struct SolutionKind {
     std::vector<std::string> columns;   // its error.csv columns after time, error_percent, samples
+    std::array<std::string, 2> sampleColumns{"x", "detected_elevation"};   // profile_<time>.csv's first two
     std::string profileColumn;          // its column of profile_<time>.csv
     std::string curveTitle;             // its curve in the profile plots
+    std::string detectedTitle = "detected free surface";          // the samples in the profile plots
+    std::string sampleAxis = "x [m]", valueAxis = "elevation above still water [m]";
+    std::string errorTitle = "Relative error of the free surface (seed Eq. 15)";
+    // This run's samples at one time; unset: surfaceSamples (sphSurface's output).
+    std::function<std::vector<ElevationSample>(const TimeDirectory&)> samples;
     // Whether compare() sets TimeComparison::shapeFloor: then error.csv ends with sech2_floor_percent,
     // error.png shows it and the summary has its mean.
     bool shapeFloor = false;

@@ -6,7 +6,8 @@ Description
     Compares the free surface detected by sphSurface with the analytic solution named in
     system/sphErrorDict (solitaryWave: seed Eq. 13 or, with theory thirdOrder, the third-order wave of
     Grimshaw 1971 / Fenton 1972; amplitude and crest given or fitted at each time)
-    by the relative error of seed Eq. 15 on elevations above still water. Writes
+    by the relative error of seed Eq. 15 on elevations above still water; or (referenceRun) with a finer
+    run's surface, or (hydrostatic, 2D and 3D) the fluid particles' pressure with still water's. Writes
     postProcessing/sphError/error.csv, the profiles at plotTimes and PNG plots (gnuplot), and prints the
     mean relative error over the compared times.
 
