@@ -8,6 +8,16 @@ namespace sph {
 
 SPH_HD SPH_INLINE float msqrt(float x) { return sqrtf(x); }
 SPH_HD SPH_INLINE double msqrt(double x) { return sqrt(x); }
+// 1/sqrt(x): the device's reciprocal square root (one instruction), the host's 1/sqrt.
+template <class Real>
+SPH_HD SPH_INLINE Real mrsqrt(Real x) {
+#if defined(__CUDA_ARCH__)
+    if constexpr (sizeof(Real) == sizeof(float)) return rsqrtf(x);
+    else return rsqrt(x);
+#else
+    return Real(1) / msqrt(x);
+#endif
+}
 SPH_HD SPH_INLINE float mpow(float x, float y) { return powf(x, y); }
 SPH_HD SPH_INLINE double mpow(double x, double y) { return pow(x, y); }
 SPH_HD SPH_INLINE float mfloor(float x) { return floorf(x); }

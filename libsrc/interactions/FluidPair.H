@@ -40,7 +40,7 @@ struct FluidPair {
         // One division per pair where the formulas have five: divisions dominate the pair's instruction
         // count on a GPU. 1/rho_i does not depend on j (the compiler hoists it out of the neighbour loop),
         // and every product stays symmetric in i and j, so the momentum exchange still cancels exactly.
-        const Real F = kernel.gradFactor(msqrt(r2));  // grad_i W_ij = r_ij F
+        const Real F = kernel.gradFactor(r2);  // grad_i W_ij = r_ij F
         const Vec<Real, Dim> uij = i.u - j.u;
         const Real ur = dot(uij, rij);
         const Real invRhoJ = Real(1) / j.rho;
@@ -48,8 +48,10 @@ struct FluidPair {
         densitySum += ur * volumeF;
         if (S::diffusion) diffusionSum -= diffusion * ((j.rho - i.rho) + dot(rhoGravityOverC2, rij)) * volumeF;
         Real coefficient = (i.p + j.p) * ((Real(1) / i.rho) * invRhoJ);
-        if (S::viscosity == Viscosity::artificial && ur < Real(0))   // - tau mu_ij (c_i + c_j)/(rho_i + rho_j)
-            coefficient -= tau * h * ur * (i.c + j.c) / ((r2 + epsH2) * (i.rho + j.rho));
+        // - tau mu_ij (c_i + c_j)/(rho_i + rho_j) for approaching pairs (ur < 0), selected by min(ur, 0) and
+        // not branched: a receding pair adds exactly 0, and a warp no longer runs the term twice over.
+        if (S::viscosity == Viscosity::artificial)
+            coefficient -= tau * h * mmin(ur, Real(0)) * (i.c + j.c) / ((r2 + epsH2) * (i.rho + j.rho));
         acceleration -= (mass * coefficient * F) * rij;
         if (S::viscosity == Viscosity::laminar)
             acceleration += (mass * tau * r2 * F / ((i.rho + j.rho) * (r2 + epsH2))) * uij;

@@ -2,7 +2,7 @@
 // sigma = 7/(4 pi h^2) in 2D and 21/(16 pi h^3) in 3D. Smoother than the cubic spline and free of
 // pairing instability, so particles stay more ordered at the same h/dp.
 #pragma once
-#include "core/Qualifiers.H"
+#include "core/Math.H"
 
 namespace sph {
 
@@ -31,9 +31,9 @@ struct WendlandC2 {
         return sigma * t2 * t2 * (Real(2) * q + Real(1));
     }
 
-    // (dW/dr) / r = -5 sigma / h^2 (1 - q/2)^3.
-    SPH_HD SPH_INLINE Real gradFactor(Real r) const {
-        const Real q = r * invH;
+    // (dW/dr) / r = -5 sigma / h^2 (1 - q/2)^3, at the squared distance r2 (as CubicSpline).
+    SPH_HD SPH_INLINE Real gradFactor(Real r2) const {
+        const Real q = msqrt(r2) * invH;
         if (q >= Real(2)) return Real(0);
         const Real t = Real(1) - Real(0.5) * q;
         return gradScale * t * t * t;

@@ -92,7 +92,7 @@ void detect(const ParticleSnapshot& s, const PhysicsParameters& p, const FreeSur
         M L = M::Zero();
         EV G = EV::Zero();
         forNeighbours(i, [&](int j, const V& xji, double r2) {
-            const double f = -W.gradFactor(std::sqrt(r2)) * volume[j];
+            const double f = -W.gradFactor(r2) * volume[j];
             for (int a = 0; a < Dim; ++a) {
                 G[a] += f * xji[a];
                 for (int b = 0; b < Dim; ++b) L(a, b) += f * xji[a] * xji[b];

@@ -31,12 +31,14 @@ void checkKernel(double h) {
     const K k(h);
     EXPECT_NEAR((latticeIntegral<K, Dim>(k, h, h / 20)), 1.0, 2e-3) << K::name << " " << Dim << "D";
     EXPECT_NEAR(k.value(2 * h), 0.0, 1e-12 * k.value(0));
-    EXPECT_EQ(k.gradFactor(2 * h * 1.0001), 0.0);
+    EXPECT_EQ(k.gradFactor(std::pow(2 * h * 1.0001, 2)), 0.0);
+    EXPECT_TRUE(std::isfinite(k.gradFactor(0.0))) << K::name;   // coincident particles
+    EXPECT_NEAR(k.gradFactor(0.0), k.gradFactor(1e-8 * h * h), 1e-3 * std::abs(k.gradFactor(0.0))) << K::name;
     // gradFactor is (dW/dr)/r: compare with a central difference of the value.
     for (double q : {0.3, 0.9, 1.1, 1.7}) {
         const double r = q * h, e = 1e-6 * h;
         const double dWdr = (k.value(r + e) - k.value(r - e)) / (2 * e);
-        EXPECT_NEAR(k.gradFactor(r) * r, dWdr, 1e-6 * std::abs(dWdr) + 1e-9) << K::name << " q=" << q;
+        EXPECT_NEAR(k.gradFactor(r * r) * r, dWdr, 1e-6 * std::abs(dWdr) + 1e-9) << K::name << " q=" << q;
     }
     // Zero-sum gradient over a symmetric lattice of neighbours.
     double sum[3] = {0, 0, 0};
@@ -46,7 +48,7 @@ void checkKernel(double h) {
             for (int l = (Dim == 3 ? -3 : 0); l <= (Dim == 3 ? 3 : 0); ++l) {
                 const double x[3] = {i * dp, j * dp, l * dp};
                 const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-                for (int d = 0; d < 3; ++d) sum[d] += x[d] * k.gradFactor(r);
+                for (int d = 0; d < 3; ++d) sum[d] += x[d] * k.gradFactor(r * r);
             }
     for (double s : sum) EXPECT_NEAR(s, 0.0, 1e-9 / std::pow(h, Dim + 1));
 }
