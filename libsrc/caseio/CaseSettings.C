@@ -201,6 +201,15 @@ PhysicsParameters readPhysics(const std::string& caseDir) {
     return p;
 }
 
+CaseState readTimeState(const std::string& caseDir, const std::string& timeName, const PhysicsParameters& p) {
+    const std::string path = caseDir + "/" + timeName + "/" + stateFileName;
+    CaseState state = readStateFile(path);
+    if (state.dimension != p.dimension)
+        throw FatalError(where(path, 0) + "dimension " + std::to_string(state.dimension) +
+                         " differs from constant/particleProperties (" + std::to_string(p.dimension) + ")");
+    return state;
+}
+
 ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bool withSolids) {
     const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
     const double g = p.gravityMagnitude();

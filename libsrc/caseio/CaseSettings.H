@@ -33,6 +33,10 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
 // All of the above, for a solver or a post-processing utility.
 PhysicsParameters readPhysics(const std::string& caseDir);
 
+// <case>/<time>/particles.bin of a case whose constant/particleProperties are p; a state of another
+// dimension is an error naming the file.
+CaseState readTimeState(const std::string& caseDir, const std::string& timeName, const PhysicsParameters& p);
+
 // The particles as an output file shows them: pressure from the equation of state, solids at their
 // current position (bodies displaced), solid velocity from the body motion. withSolids false: the fluid
 // only (a decomposed run's processor<k>/ for k > 0, so ParaView does not show the walls once a part).

@@ -2,8 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include "caseio/CaseSettings.H"
-#include "caseio/StateFile.H"
-#include "core/FatalError.H"
 #include "core/Text.H"
 #include "dictionary/Dictionary.H"
 
@@ -36,12 +34,7 @@ SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorS
     kind.checkTimes = [](const std::vector<TimeDirectory>&) {};
     // (height, pressure) of the fluid particles in the window, by height (the profile plot draws the line).
     kind.samples = [caseDir, p, s, up](const TimeDirectory& t) {
-        const std::string path = caseDir + "/" + t.name + "/" + stateFileName;
-        const CaseState state = readStateFile(path);
-        if (state.dimension != p.dimension)
-            throw FatalError(where(path, 0) + "dimension " + std::to_string(state.dimension) +
-                             " differs from constant/particleProperties (" + std::to_string(p.dimension) + ")");
-        const ParticleSnapshot snap = makeSnapshot(state, p, false);
+        const ParticleSnapshot snap = makeSnapshot(readTimeState(caseDir, t.name, p), p, false);
         std::vector<ElevationSample> samples;
         for (std::size_t i = 0; i < snap.size(); ++i) {
             const double* x = &snap.position[3 * i];

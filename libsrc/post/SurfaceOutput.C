@@ -7,7 +7,6 @@
 #include <map>
 #include <sstream>
 #include "caseio/CaseSettings.H"
-#include "caseio/StateFile.H"
 #include "core/FatalError.H"
 #include "core/Text.H"
 #include "vtkio/VtkWriter.H"
@@ -93,11 +92,7 @@ std::vector<ElevationPoint> elevationProfile(const std::vector<SurfacePoint>& po
 
 SurfaceTimeSummary writeSurfaceTime(const std::string& caseDir, const TimeDirectory& time,
                                     const PhysicsParameters& p, const FreeSurfaceSettings& settings) {
-    const CaseState state = readStateFile(caseDir + "/" + time.name + "/" + stateFileName);
-    if (state.dimension != p.dimension)
-        throw FatalError(where(caseDir + "/" + time.name + "/" + stateFileName, 0) + "dimension " +
-                         std::to_string(state.dimension) + " differs from constant/particleProperties (" +
-                         std::to_string(p.dimension) + ")");
+    const CaseState state = readTimeState(caseDir, time.name, p);
     ParticleSnapshot snap = makeSnapshot(state, p);
     const FreeSurface f = detectFreeSurface(snap, p, settings);
     const std::vector<SurfacePoint> points = surfacePoints(snap, f);
