@@ -48,8 +48,8 @@ struct FluidPair {
         densitySum += ur * volumeF;
         if (S::diffusion) diffusionSum -= diffusion * ((j.rho - i.rho) + dot(rhoGravityOverC2, rij)) * volumeF;
         Real coefficient = (i.p + j.p) * ((Real(1) / i.rho) * invRhoJ);
-        // - tau mu_ij (c_i + c_j)/(rho_i + rho_j) for approaching pairs (ur < 0), selected by min(ur, 0) and
-        // not branched: a receding pair adds exactly 0, and a warp no longer runs the term twice over.
+        // - tau mu_ij (c_i + c_j)/(rho_i + rho_j) for approaching pairs (ur < 0), by min(ur, 0): a receding
+        // pair adds exactly 0, so the results are those of the branch (which nvcc predicates anyway).
         if (S::viscosity == Viscosity::artificial)
             coefficient -= tau * h * mmin(ur, Real(0)) * (i.c + j.c) / ((r2 + epsH2) * (i.rho + j.rho));
         acceleration -= (mass * coefficient * F) * rij;
