@@ -9,9 +9,9 @@
 #   accuracy: issue 4 (about 7 min): the run-time-against-error Pareto front to 100k particles, the 8 m tank at
 #             three resolutions to 4 s, both also against the third-order solitary wave, and the seed scheme's points
 #             (ACCURACY_DP, ACCURACY_LONG_DP and ACCURACY_NO_SEED=1 shorten it for a call with less time);
-#   compare:  a change against earlier builds (build-gpu-variants/*.tar.xz): the GPU tests, the application
-#             tests, the other builds' float GPU tests, every build's rows (3D float 1M and 4M, 3D double 1M,
-#             2D 21881) and this build's kernel times (about 3 min);
+#   compare:  a change against earlier builds (build-gpu-variants/*.tar.xz): every build's 3D float 1M and 2D
+#             21881 rows, the GPU and application tests, the other builds' float GPU tests, every build's 3D
+#             float 4M and double 1M rows, and this build's kernel times (about 3-5 min with 5 variants);
 #   stress:   runStress full on the GPU.
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
 # results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
@@ -40,15 +40,17 @@ if [ "$mode" = stress ]; then
   exit 0
 fi
 
-if [ "$mode" != accuracy ]; then
+gpuTests() {
   say "GPU tests"
   timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
-fi
-
-if [ "$mode" = quick ] || [ "$mode" = perf ] || [ "$mode" = compare ]; then
+}
+appTests() {
   say "application and bad-input tests on the cuda backend"
   SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
-fi
+}
+# compare runs them after its first rows, so that a call cut short still times the builds.
+[ "$mode" = accuracy ] || [ "$mode" = compare ] || gpuTests
+[ "$mode" = quick ] || [ "$mode" = perf ] && appTests
 
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
 bench() { local limit=$1; shift
@@ -136,11 +138,14 @@ kernelTimes() {
   python3 tests/gpu/kernelTimes.py "$res/ncu_kernels.csv" 10 2>&1 | tee -a "$log"
 }
 
-if [ "$mode" = compare ]; then
-  baseTests
-  compareBase -case $db -dp 0.00423,0.00266 -backend cuda -precision float -steps 200
-  compareBase -case $db -dp 0.00423 -backend cuda -precision double -steps 200
+if [ "$mode" = compare ]; then   # the target's row and the launch-bound 2D row first
+  compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   compareBase -case $sr -dp 0.0062 -backend cuda -steps 1000
+  gpuTests
+  appTests
+  baseTests
+  compareBase -case $db -dp 0.00266 -backend cuda -precision float -steps 200
+  compareBase -case $db -dp 0.00423 -backend cuda -precision double -steps 200
   kernelTimes
   say "done (compare)"
   exit 0
