@@ -191,6 +191,50 @@ struct CudaBackend {
         SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(s.temp.data(), scanBytes, cellStart.data(), cellStart.data(), nKeys + 1));
     }
 
+    // A fixed sequence of launches, recorded once as a CUDA graph and then replayed as one launch: the
+    // sort is a dozen short kernels, each a launch the host makes while the device waits (every step ends
+    // with a read of the guards, so nothing is queued ahead; the 2D steps are launch-bound, NOTES). The
+    // first run is not recorded, so that it sizes the scratch arrays (nothing may be allocated while
+    // recording); the second records. What the sequence launches must see the same pointers and sizes on
+    // every run: reset() when they change. Launches go to the per-thread default stream (the library is
+    // compiled with --default-stream per-thread), which, unlike the legacy one, can be recorded.
+    class Sequence {
+    public:
+        Sequence() = default;
+        Sequence(const Sequence&) = delete;
+        Sequence& operator=(const Sequence&) = delete;
+        ~Sequence() { reset(); }
+        void reset() {
+            if (exec_) cudaGraphExecDestroy(exec_);
+            exec_ = nullptr;
+            runs_ = 0;
+        }
+        template <class F>
+        void run(const F& enqueue) {
+            if (!exec_ && runs_++ == 0) return enqueue();
+            if (!exec_) record(enqueue);
+            SPH_CUDA_CHECK(cudaGraphLaunch(exec_, cudaStreamPerThread));
+        }
+    private:
+        template <class F>
+        void record(const F& enqueue) {
+            cudaGraph_t graph = nullptr;
+            SPH_CUDA_CHECK(cudaStreamBeginCapture(cudaStreamPerThread, cudaStreamCaptureModeThreadLocal));
+            try {
+                enqueue();
+            } catch (...) {
+                if (cudaStreamEndCapture(cudaStreamPerThread, &graph) == cudaSuccess && graph) cudaGraphDestroy(graph);
+                throw;
+            }
+            SPH_CUDA_CHECK(cudaStreamEndCapture(cudaStreamPerThread, &graph));
+            const cudaError_t status = cudaGraphInstantiate(&exec_, graph, 0);
+            cudaGraphDestroy(graph);
+            SPH_CUDA_CHECK(status);
+        }
+        cudaGraphExec_t exec_ = nullptr;
+        int runs_ = 0;
+    };
+
     template <class T>
     static void upload(Array<T>& a, const std::vector<T>& host) {
         a.resize(host.size());

@@ -71,6 +71,13 @@ struct HostBackend {
         for (int i = 0; i < n; ++i) o[next[key[i]]++] = i;
     }
 
+    // A fixed sequence of loops, which the device backend records once and replays (CudaBackend::Sequence).
+    struct Sequence {
+        void reset() {}
+        template <class F>
+        void run(const F& enqueue) { enqueue(); }
+    };
+
     template <class T>
     static void upload(Array<T>& a, const std::vector<T>& host) {
         a.resize(host.size());

@@ -110,6 +110,7 @@ private:
         for (Array<Real>* a : {&rho0_, &c_, &drho_}) a->resize(n_);
         B::upload(id_, s.fluidId);
         for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
+        for (typename B::Sequence& sequence : sortSequence_) sequence.reset();   // new arrays, or a new count
     }
 
 public:
@@ -248,13 +249,17 @@ private:
     }
 
     // Sort the fluid by cell (stable, so the order, and with it every sum, is reproducible) and gather
-    // all fields into that order, as the start of the step; neighbours are then close in memory.
+    // all fields into that order, as the start of the step; neighbours are then close in memory. The same
+    // launches every step, so the device replays them as one (backends/CudaBackend.cuh, Sequence): one
+    // sequence for each way round the two id arrays are.
     void sortFluid() {
-        B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
-        B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_);
-        id_.swap(idSpare_);
-        B::forEach(n_, GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_});
-        B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
+        id_.swap(idSpare_);   // the ids of the unsorted state, which the gather reads
+        sortSequence_[sorts_++ & 1].run([this] {
+            B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
+            B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_);
+            B::forEach(n_, GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_});
+            B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
+        });
     }
 
     // The rates functor with the bodies at these heights.
@@ -370,6 +375,8 @@ private:
     Array<Real> xLow_[Dim], xLow0_[Dim];   // float only: remainders of x and x0 (empty in double)
     Array<Real> rho0_, c_, drho_;
     Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
+    typename B::Sequence sortSequence_[2];
+    unsigned sorts_ = 0;
     std::vector<double> bodyHeight_;
     struct { double time; double previousDeltaT; std::vector<double> bodyHeight; } last_{};
 
