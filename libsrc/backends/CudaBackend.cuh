@@ -6,6 +6,7 @@
 #include <cub/cub.cuh>
 #include <cstddef>
 #include <cstring>
+#include <iostream>
 #include <string>
 #include <vector>
 #include "core/FatalError.H"
@@ -158,10 +159,17 @@ struct CudaBackend {
         launchMax2<Real>(n, f, scratch().template maxima<typename MaxBits<Real>::Bits>().data());
     }
 
+    // The sort's working arrays, one set per engine: a recorded sort (Sequence) holds their addresses, so
+    // another engine of another size must not reallocate them (two live in a process: the GPU tests).
+    struct SortScratch {
+        Array<int> index, sortedKey;
+        Array<char> temp;
+        std::size_t bytes() const { return index.bytes() + sortedKey.bytes() + temp.bytes(); }
+    };
+
     // Stable radix sort of (key, index) pairs: ties keep index order, exactly as the host's counting sort,
     // so both backends visit neighbours in the same order.
-    static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart) {
-        Scratch& s = scratch();
+    static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart, SortScratch& s) {
         order.resize(n);
         cellStart.resize(std::size_t(nKeys) + 1);
         s.index.resize(n);
@@ -197,7 +205,8 @@ struct CudaBackend {
     // first run is not recorded, so that it sizes the scratch arrays (nothing may be allocated while
     // recording); the second records. What the sequence launches must see the same pointers and sizes on
     // every run: reset() when they change. Launches go to the per-thread default stream (the library is
-    // compiled with --default-stream per-thread), which, unlike the legacy one, can be recorded.
+    // compiled with --default-stream per-thread), which, unlike the legacy one, can be recorded. Where the
+    // runtime refuses to record, the launches run one by one, as before, and the log says so once.
     class Sequence {
     public:
         Sequence() = default;
@@ -211,28 +220,38 @@ struct CudaBackend {
         }
         template <class F>
         void run(const F& enqueue) {
-            if (!exec_ && runs_++ == 0) return enqueue();
-            if (!exec_) record(enqueue);
+            if (!exec_ && (runs_++ == 0 || !recordable_ || !record(enqueue))) return enqueue();
             SPH_CUDA_CHECK(cudaGraphLaunch(exec_, cudaStreamPerThread));
         }
     private:
+        // Nothing runs while recording, so a failed recording leaves the work still to do.
         template <class F>
-        void record(const F& enqueue) {
+        bool record(const F& enqueue) {
             cudaGraph_t graph = nullptr;
-            SPH_CUDA_CHECK(cudaStreamBeginCapture(cudaStreamPerThread, cudaStreamCaptureModeThreadLocal));
-            try {
-                enqueue();
-            } catch (...) {
-                if (cudaStreamEndCapture(cudaStreamPerThread, &graph) == cudaSuccess && graph) cudaGraphDestroy(graph);
-                throw;
+            std::string failure;
+            if (cudaStreamBeginCapture(cudaStreamPerThread, cudaStreamCaptureModeThreadLocal) != cudaSuccess)
+                failure = "cannot begin";
+            else {
+                try {
+                    enqueue();
+                } catch (const FatalError& e) {
+                    failure = e.what();
+                }
+                const cudaError_t ended = cudaStreamEndCapture(cudaStreamPerThread, &graph);
+                if (failure.empty() && ended != cudaSuccess) failure = cudaGetErrorString(ended);
+                if (failure.empty() && cudaGraphInstantiate(&exec_, graph, 0) != cudaSuccess) failure = "cannot instantiate";
+                if (graph) cudaGraphDestroy(graph);
             }
-            SPH_CUDA_CHECK(cudaStreamEndCapture(cudaStreamPerThread, &graph));
-            const cudaError_t status = cudaGraphInstantiate(&exec_, graph, 0);
-            cudaGraphDestroy(graph);
-            SPH_CUDA_CHECK(status);
+            if (failure.empty()) return true;
+            cudaGetLastError();
+            exec_ = nullptr;
+            recordable_ = false;
+            std::cerr << "Note: the sort is not recorded as a CUDA graph (" << failure << "); it runs launch by launch" << std::endl;
+            return false;
         }
         cudaGraphExec_t exec_ = nullptr;
         int runs_ = 0;
+        bool recordable_ = true;
     };
 
     template <class T>
@@ -247,11 +266,6 @@ struct CudaBackend {
         if (a.size()) SPH_CUDA_CHECK(cudaMemcpy(host.data(), a.data(), a.size() * sizeof(T), cudaMemcpyDeviceToHost));
     }
 
-    static std::size_t scratchBytes() {
-        const Scratch& s = scratch();
-        return s.index.bytes() + s.sortedKey.bytes() + s.temp.bytes();
-    }
-
 private:
     template <class Real, class F>
     static void launchMax2(int n, const F& f, typename MaxBits<Real>::Bits* out) {
@@ -261,8 +275,6 @@ private:
     }
 
     struct Scratch {
-        Array<int> index, sortedKey;
-        Array<char> temp;
         Array<unsigned int> max32;
         Array<unsigned long long> max64;
         template <class Bits>
@@ -276,7 +288,7 @@ private:
             }
         }
     };
-    // One scratch set per process (the solver runs one engine at a time on one device).
+    // The maxima's words, one set per process (read back before the next reduction).
     static Scratch& scratch() {
         static Scratch* s = new Scratch();  // never destroyed: freeing after the CUDA runtime shut down fails
         return *s;

@@ -58,7 +58,14 @@ struct HostBackend {
 
     // Stable counting sort by key in [0, nKeys): order[k] is the k-th particle in key order (ties in
     // index order), cellStart[c] the first sorted position of key c, cellStart[nKeys] = n. Serial and
-    // O(n + nKeys): a few percent of a step even at a million particles.
+    // O(n + nKeys): a few percent of a step even at a million particles. The engine's form takes its
+    // scratch, as the device's sort does; the host's needs none kept.
+    struct SortScratch {
+        std::size_t bytes() const { return 0; }
+    };
+    static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart, SortScratch&) {
+        sortByKey(n, nKeys, key, order, cellStart);
+    }
     static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart) {
         order.resize(n);
         cellStart.resize(std::size_t(nKeys) + 1);
@@ -88,7 +95,6 @@ struct HostBackend {
         host.resize(a.size());
         if (a.size()) std::copy(a.data(), a.data() + a.size(), host.data());
     }
-    static std::size_t scratchBytes() { return 0; }
 };
 
 } // namespace sph

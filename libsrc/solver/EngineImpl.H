@@ -223,7 +223,7 @@ public:
             bytes += x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
                      xLow_[d].bytes() + xLow0_[d].bytes() +
                      solidX_[d].bytes() + solidNormal_[d].bytes();
-        return bytes + B::scratchBytes();
+        return bytes + sortScratch_.bytes();
     }
 
 private:
@@ -256,7 +256,7 @@ private:
         id_.swap(idSpare_);   // the ids of the unsorted state, which the gather reads
         sortSequence_[sorts_++ & 1].run([this] {
             B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
-            B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_);
+            B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
             B::forEach(n_, GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_});
             B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
         });
@@ -375,6 +375,7 @@ private:
     Array<Real> xLow_[Dim], xLow0_[Dim];   // float only: remainders of x and x0 (empty in double)
     Array<Real> rho0_, c_, drho_;
     Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
+    typename B::SortScratch sortScratch_;
     typename B::Sequence sortSequence_[2];
     unsigned sorts_ = 0;
     std::vector<double> bodyHeight_;
