@@ -93,6 +93,12 @@ SPH_HD SPH_INLINE Vec<Real, Dim> vectorPart(const Packed4<Real>& r) {
     for (int d = 0; d < Dim; ++d) v.c[d] = r.v[d];
     return v;
 }
+// Record r with its vector part replaced by v (the other slots kept).
+template <class Real, int Dim>
+SPH_HD SPH_INLINE Packed4<Real> withVectorPart(Packed4<Real> r, const Vec<Real, Dim>& v) {
+    for (int d = 0; d < Dim; ++d) r.v[d] = v.c[d];
+    return r;
+}
 // The record of vector v and scalar s (an unused slot in 2D is zero).
 template <class Real, int Dim>
 SPH_HD SPH_INLINE Packed4<Real> packed(const Vec<Real, Dim>& v, Real s) {

@@ -53,9 +53,10 @@ public:
     }
 
     // Bytes held per fluid particle: two records of 4 reals, 3 Dim + 3 reals (5 Dim + 3 in float: the
-    // position remainders) and 5 ints (see the members).
+    // position remainders; one fewer in 2D, whose sound speed is in a record) and 5 ints (see the members).
     static constexpr std::size_t bytesPerFluidParticle() {
-        return (8 + (FluidView<Real, Dim>::compensated ? 5 : 3) * Dim + 3) * sizeof(Real) + 5 * sizeof(int);
+        return (8 + (FluidView<Real, Dim>::compensated ? 5 : 3) * Dim + (FluidView<Real, Dim>::soundSpeedInRecord ? 2 : 3)) *
+                   sizeof(Real) + 5 * sizeof(int);
     }
 
     std::vector<int> particlesBehindWalls() const override {
@@ -107,7 +108,8 @@ private:
                 xLow0_[d].resize(n_);
             }
         }
-        for (Array<Real>* a : {&rho0_, &c_, &drho_}) a->resize(n_);
+        for (Array<Real>* a : {&rho0_, &drho_}) a->resize(n_);
+        c_.resize(FluidView<Real, Dim>::soundSpeedInRecord ? 0 : n_);
         B::upload(id_, s.fluidId);
         for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
         for (typename B::Sequence& sequence : sortSequence_) sequence.reset();   // new arrays, or a new count

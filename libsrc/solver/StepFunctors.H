@@ -20,7 +20,7 @@ struct FluidView {
     int n;
     Packed4<Real>* xRho;   // position and density
     Packed4<Real>* uP;     // velocity and pressure (the pressure of the last equation-of-state update)
-    Real* c;
+    Real* c;               // 3D only: the sound speed of that update (2D keeps it in the (u, p) record's empty slot)
     Real* x0[Dim];         // the start of the step, in cell order (written by the sort)
     Real* u0[Dim];
     Real* rho0;
@@ -37,6 +37,20 @@ struct FluidView {
     SPH_HD SPH_INLINE Vec<Real, Dim> position(int i) const { return vectorPart<Real, Dim>(xRho[i]); }
     SPH_HD SPH_INLINE Vec<Real, Dim> velocity(int i) const { return vectorPart<Real, Dim>(uP[i]); }
     SPH_HD SPH_INLINE Real density(int i) const { return xRho[i].v[3]; }
+    // 2D: the sound speed rides in slot 2 of the (u, p) record, which the rates loop loads for every neighbour
+    // anyway: no array (4 B/particle in float) and no separate load per pair.
+    static constexpr bool soundSpeedInRecord = Dim == 2;
+    SPH_HD SPH_INLINE Real soundSpeed(const Packed4<Real>& uPi, int i) const {
+        if constexpr (soundSpeedInRecord) return uPi.v[2];
+        else return c[i];
+    }
+    // The equation of state's result for particle i with its velocity.
+    SPH_HD SPH_INLINE void storeVelocityAndState(int i, const Vec<Real, Dim>& u, Real p, Real soundSpeed) const {
+        Packed4<Real> r = packed<Real, Dim>(u, p);
+        if constexpr (soundSpeedInRecord) r.v[2] = soundSpeed;
+        else c[i] = soundSpeed;
+        uP[i] = r;
+    }
 
     // x_{n+1} = x_n + step from the start-of-step position x0 (with its remainder in float): returns x_{n+1}.
     SPH_HD SPH_INLINE Vec<Real, Dim> advancedPosition(int i, const Vec<Real, Dim>& step) const {
@@ -109,8 +123,7 @@ struct LoadStartState {
         const Real rho = f.rho0[i];
         const Vec<Real, Dim> x = load<Real, Dim>(f.x0, i), u = load<Real, Dim>(f.u0, i);
         f.xRho[i] = packed<Real, Dim>(x, rho);
-        f.uP[i] = packed<Real, Dim>(u, eos.pressure(rho));
-        f.c[i] = eos.soundSpeed(rho);
+        f.storeVelocityAndState(i, u, eos.pressure(rho), eos.soundSpeed(rho));
         if constexpr (FluidView<Real, Dim>::compensated)
             for (int d = 0; d < Dim; ++d) f.xLow[d][i] = f.xLow0[d][i];
     }
@@ -139,7 +152,7 @@ struct EvaluateRates {
         q.u = vectorPart<Real, Dim>(uP);
         q.rho = xRho.v[3];
         q.p = uP.v[3];
-        q.c = f.c[j];
+        q.c = f.soundSpeed(uP, j);
         return q;
     }
 
@@ -220,8 +233,9 @@ struct SignalAndAcceleration {
             signal = acceleration = Real(0);
             return;
         }
-        const Vec<Real, Dim> u = f.velocity(i), a = load<Real, Dim>(f.a, i);
-        signal = f.c[i] + msqrt(dot(u, u));
+        const Packed4<Real> uP = f.uP[i];
+        const Vec<Real, Dim> u = vectorPart<Real, Dim>(uP), a = load<Real, Dim>(f.a, i);
+        signal = f.soundSpeed(uP, i) + msqrt(dot(u, u));
         acceleration = msqrt(dot(a, a));
     }
 };
@@ -273,8 +287,7 @@ struct PredictHalfStep {
         }
         const Real rho = rk2Midpoint(f.rho0[i], f.drho[i], halfDt);
         f.xRho[i] = packed<Real, Dim>(x, rho);
-        f.uP[i] = packed<Real, Dim>(u, eos.pressure(rho));
-        f.c[i] = eos.soundSpeed(rho);
+        f.storeVelocityAndState(i, u, eos.pressure(rho), eos.soundSpeed(rho));
     }
 };
 
@@ -290,7 +303,7 @@ struct CorrectFullStep {
         for (int d = 0; d < Dim; ++d) u[d] = rk2Full(f.u0[d][i], f.a[d][i], dt);
         const Vec<Real, Dim> x = f.advancedPosition(i, dt * vectorPart<Real, Dim>(uP));  // rk2Full with u*
         f.xRho[i] = packed<Real, Dim>(x, rk2Full(f.rho0[i], f.drho[i], dt));
-        f.uP[i] = packed<Real, Dim>(u, uP.v[3]);
+        f.uP[i] = withVectorPart(uP, u);
     }
 };
 
@@ -310,7 +323,7 @@ struct CorrectSymplectic {
         const Vec<Real, Dim> x = f.advancedPosition(i, step);
         const Real e = -f.drho[i] * dt / f.density(i);
         f.xRho[i] = packed<Real, Dim>(x, f.rho0[i] * (Real(2) - e) / (Real(2) + e));
-        f.uP[i] = packed<Real, Dim>(u, f.uP[i].v[3]);
+        f.uP[i] = withVectorPart(f.uP[i], u);
     }
 };
 
