@@ -95,7 +95,8 @@ SPH_HD SPH_INLINE Vec<Real, Dim> vectorPart(const Packed4<Real>& r) {
 }
 // Record r with its vector part replaced by v (the other slots kept).
 template <class Real, int Dim>
-SPH_HD SPH_INLINE Packed4<Real> withVectorPart(Packed4<Real> r, const Vec<Real, Dim>& v) {
+SPH_HD SPH_INLINE Packed4<Real> withVectorPart(const Packed4<Real>& record, const Vec<Real, Dim>& v) {
+    Packed4<Real> r = record;
     for (int d = 0; d < Dim; ++d) r.v[d] = v.c[d];
     return r;
 }
