@@ -19,7 +19,8 @@ void readHydrostaticCoeffs(const Dictionary& dict, const Dictionary& c, const Ph
     readWindowAndStartTime(c, s);
 }
 
-SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorSettings& s, const PhysicsParameters& p) {
+SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorSettings& s) {
+    const PhysicsParameters& p = s.physics;
     const double g = p.gravityMagnitude();
     double up[3];
     for (int d = 0; d < 3; ++d) up[d] = -p.gravity[d] / g;
@@ -33,8 +34,8 @@ SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorS
     kind.errorTitle = "Relative error of the pressure against still water (seed Eq. 15's form)";
     kind.checkTimes = [](const std::vector<TimeDirectory>&) {};
     // (height, pressure) of the fluid particles in the window, by height (the profile plot draws the line).
-    kind.samples = [caseDir, p, s, up](const TimeDirectory& t) {
-        const ParticleSnapshot snap = makeSnapshot(readTimeState(caseDir, t.name, p), p, false);
+    kind.samples = [caseDir, s, up](const TimeDirectory& t) {
+        const ParticleSnapshot snap = makeSnapshot(readTimeState(caseDir, t.name, s.physics), s.physics, false);
         std::vector<ElevationSample> samples;
         for (std::size_t i = 0; i < snap.size(); ++i) {
             const double* x = &snap.position[3 * i];

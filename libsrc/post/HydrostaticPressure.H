@@ -23,6 +23,6 @@ void readHydrostaticCoeffs(const Dictionary& dict, const Dictionary& coeffs, con
                            SurfaceErrorSettings& s);
 
 // The solution kind hydrostatic for compareSurface.
-SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorSettings& s, const PhysicsParameters& p);
+SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorSettings& s);
 
 } // namespace sph

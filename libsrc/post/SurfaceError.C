@@ -173,7 +173,8 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     const Dictionary dict = Dictionary::readFile(s.dictPath);
     dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs", "referenceRunCoeffs", "hydrostaticCoeffs"});
     s.solution = dict.word("solution", {"solitaryWave", "referenceRun", "hydrostatic"});
-    const PhysicsParameters p = readPhysics(caseDir);
+    s.physics = readPhysics(caseDir);
+    const PhysicsParameters& p = s.physics;
     if (p.dimension != 2 && s.solution != "hydrostatic")
         dict.fail("solution", (s.solution == "solitaryWave" ? "solitaryWave is a 2D solution (seed Eq. 13)"
                                                             : "referenceRun compares the elevation profiles of 2D runs") +
@@ -238,7 +239,7 @@ void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wa
 SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector<TimeDirectory>& selected,
                                    const SurfaceErrorSettings& s, std::ostream& log) {
     const SolutionKind kind = s.solution == "referenceRun"  ? referenceRunSolution(s)
-                              : s.solution == "hydrostatic" ? hydrostaticSolution(caseDir, s, readPhysics(caseDir))
+                              : s.solution == "hydrostatic" ? hydrostaticSolution(caseDir, s)
                                                             : solitaryWaveSolution(s);
     std::vector<TimeDirectory> times;
     for (const TimeDirectory& t : selected)

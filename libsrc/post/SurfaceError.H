@@ -45,6 +45,7 @@
 #include <vector>
 #include "caseio/TimeDirectories.H"
 #include "post/SolitaryWave.H"
+#include "solver/Parameters.H"
 
 namespace sph {
 
@@ -65,6 +66,7 @@ struct ReferenceCase {
 
 struct SurfaceErrorSettings {
     std::string dictPath;
+    PhysicsParameters physics;            // the case's (constant/), read once with the dictionary
     std::string solution;                 // solitaryWave | referenceRun | hydrostatic
     // solitaryWave: the solution; referenceRun: the wave fitted to the reference for crestWindow.
     SolitaryWaveModel wave;
