@@ -140,23 +140,27 @@ struct CudaBackend {
         SPH_CUDA_CHECK(cudaGetLastError());
     }
 
+    // Raises the device words out[0] and out[1] to the two maxima of f(i) -> (a, b) over i < n (the words start
+    // at 0: zero), without waiting for them: the step reads its words back once (read), so the device runs
+    // ahead of the host until then. The functor may also do the work of a step (solver/StepFunctors.H, ThenReduce).
     template <class Real, class F>
-    static void max2(int n, const F& f, Real& maxA, Real& maxB) {
+    static void max2Into(int n, const F& f, Real* out) {
         using Bits = typename MaxBits<Real>::Bits;
-        Array<Bits>& out = scratch().template maxima<Bits>();
-        SPH_CUDA_CHECK(cudaMemsetAsync(out.data(), 0, 2 * sizeof(Bits)));
-        launchMax2<Real>(n, f, out.data());
-        Bits host[2];
-        SPH_CUDA_CHECK(cudaMemcpy(host, out.data(), sizeof host, cudaMemcpyDeviceToHost));
-        maxA = MaxBits<Real>::value(host[0]);
-        maxB = MaxBits<Real>::value(host[1]);
+        static_assert(sizeof(Bits) == sizeof(Real), "a maximum's word holds its value's bits");
+        if (n <= 0) return;
+        max2Kernel<Real><<<(n + blockSize - 1) / blockSize, blockSize>>>(n, f, reinterpret_cast<Bits*>(out));
+        SPH_CUDA_CHECK(cudaGetLastError());
     }
 
-    // max2's kernel without its maxima: no wait for the device. A functor written for max2 (the rates with
-    // their CFL maxima) needs no second kernel where its maxima are not wanted.
-    template <class Real, class F>
-    static void max2Discarded(int n, const F& f) {
-        launchMax2<Real>(n, f, scratch().template maxima<typename MaxBits<Real>::Bits>().data());
+    template <class T>
+    static void zero(Array<T>& a, std::size_t first, std::size_t count) {
+        SPH_CUDA_CHECK(cudaMemsetAsync(a.data() + first, 0, count * sizeof(T)));
+    }
+
+    // A few words back to the host, after everything queued before (the one wait of a step).
+    template <class T>
+    static void read(const Array<T>& a, T* host) {
+        if (a.size()) SPH_CUDA_CHECK(cudaMemcpy(host, a.data(), a.size() * sizeof(T), cudaMemcpyDeviceToHost));
     }
 
     // The sort's working arrays, one set per engine: a recorded sort (Sequence) holds their addresses, so
@@ -200,8 +204,7 @@ struct CudaBackend {
     }
 
     // A fixed sequence of launches, recorded once as a CUDA graph and then replayed as one launch: the
-    // sort is a dozen short kernels, each a launch the host makes while the device waits (every step ends
-    // with a read of the guards, so nothing is queued ahead; the 2D steps are launch-bound, NOTES). The
+    // sort is a dozen short kernels, each a launch the host would make (the 2D steps are launch-bound, NOTES). The
     // first run is not recorded, so that it sizes the scratch arrays (nothing may be allocated while
     // recording); the second records. What the sequence launches must see the same pointers and sizes on
     // every run: reset() when they change. Launches go to the per-thread default stream (the library is
@@ -264,34 +267,6 @@ struct CudaBackend {
     static void download(const Array<T>& a, std::vector<T>& host) {
         host.resize(a.size());
         if (a.size()) SPH_CUDA_CHECK(cudaMemcpy(host.data(), a.data(), a.size() * sizeof(T), cudaMemcpyDeviceToHost));
-    }
-
-private:
-    template <class Real, class F>
-    static void launchMax2(int n, const F& f, typename MaxBits<Real>::Bits* out) {
-        if (n <= 0) return;
-        max2Kernel<Real><<<(n + blockSize - 1) / blockSize, blockSize>>>(n, f, out);
-        SPH_CUDA_CHECK(cudaGetLastError());
-    }
-
-    struct Scratch {
-        Array<unsigned int> max32;
-        Array<unsigned long long> max64;
-        template <class Bits>
-        Array<Bits>& maxima() {
-            if constexpr (sizeof(Bits) == 4) {
-                max32.resize(2);
-                return max32;
-            } else {
-                max64.resize(2);
-                return max64;
-            }
-        }
-    };
-    // The maxima's words, one set per process (read back before the next reduction).
-    static Scratch& scratch() {
-        static Scratch* s = new Scratch();  // never destroyed: freeing after the CUDA runtime shut down fails
-        return *s;
     }
 };
 

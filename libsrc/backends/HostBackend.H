@@ -33,11 +33,11 @@ struct HostBackend {
         for (int i = 0; i < n; ++i) f(i);
     }
 
-    // Two maxima at once of f(i) -> (a, b), over i < n (0 for n = 0); f may also do the work of a step
-    // (solver/StepFunctors.H, ThenReduce), so the loop is scheduled as forEach's.
+    // Raises out[0] and out[1] to the two maxima of f(i) -> (a, b) over i < n (the words start at 0: zero);
+    // f may also do the work of a step (solver/StepFunctors.H, ThenReduce), so the loop is scheduled as forEach's.
     template <class Real, class F>
-    static void max2(int n, const F& f, Real& maxA, Real& maxB) {
-        Real a = Real(0), b = Real(0);
+    static void max2Into(int n, const F& f, Real* out) {
+        Real a = out[0], b = out[1];
 #pragma omp parallel for reduction(max : a, b) schedule(dynamic, 256)
         for (int i = 0; i < n; ++i) {
             Real ai, bi;
@@ -45,16 +45,16 @@ struct HostBackend {
             a = std::max(a, ai);
             b = std::max(b, bi);
         }
-        maxA = a;
-        maxB = b;
+        out[0] = a;
+        out[1] = b;
     }
 
-    // max2 with its maxima dropped (the device backend skips waiting for them; here nothing waits).
-    template <class Real, class F>
-    static void max2Discarded(int n, const F& f) {
-        Real a, b;
-        max2(n, f, a, b);
-    }
+    template <class T>
+    static void zero(Array<T>& a, std::size_t first, std::size_t count) { std::fill_n(a.data() + first, count, T(0)); }
+
+    // A few words to the host (the device backend waits here for what was queued before).
+    template <class T>
+    static void read(const Array<T>& a, T* host) { std::copy(a.data(), a.data() + a.size(), host); }
 
     // Stable counting sort by key in [0, nKeys): order[k] is the k-th particle in key order (ties in
     // index order), cellStart[c] the first sorted position of key c, cellStart[nKeys] = n. Serial and

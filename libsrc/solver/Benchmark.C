@@ -142,11 +142,20 @@ int runBenchmark(const BenchmarkOptions& o) {
             CaseState state = made.state;
             engine->upload(state);
             TimeStepControl control;
-            for (int k = 0; k < 5; ++k) engine->step(control, 1e30);  // warm-up (first launches, caches)
+            // Steps that fail their guards do nothing after the first: time only steps that ran. The last
+            // step's guards are read at the end, which also waits for the device.
+            auto steps = [&](int count) {
+                bool failed = false;
+                for (int k = 0; k < count && !failed; ++k) failed = engine->step(control, 1e30).earlierGuard != 0;
+                if (failed || engine->guard())
+                    throw FatalError("a benchmark step (" + row.precision + ", " + row.backend + ", dp " + std::to_string(dp) +
+                                     ") failed its guards (solver/StepFunctors.H, GuardCheck)");
+            };
+            steps(5);   // warm-up (first launches, caches)
             const auto start = std::chrono::steady_clock::now();
-            for (int k = 0; k < o.steps; ++k) engine->step(control, 1e30);
-            engine->download(state);  // also waits for the device
+            steps(o.steps);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            engine->download(state);
             const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
             const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
             const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step

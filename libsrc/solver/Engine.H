@@ -14,7 +14,10 @@ struct StepReport {
     double deltaT = 0;
     double maxSignal = 0;        // max (c + |u|) over fluid particles, start of step
     double maxAcceleration = 0;  // max |a|, start of step
-    int guard = 0;               // worst GuardCheck code after the step (0: every particle good)
+    // The guards (the worst GuardCheck code, 0: every particle good) of the step before, which the device
+    // reports with this step's CFL maxima. Non-zero: that step failed, and this call did nothing: the failed
+    // state is in place for the diagnosis and restorePreviousStep.
+    int earlierGuard = 0;
 };
 
 class Engine {
@@ -35,8 +38,11 @@ public:
     virtual void restorePreviousStep() = 0;
     // Ids of the fluid particles the last rates evaluation found behind a wall.
     virtual std::vector<int> particlesBehindWalls() const = 0;
-    // One RK2 step: rates at the start, dt from `control` (not beyond untilWrite), midpoint, final.
+    // One RK2 step: rates at the start, dt from `control` (not beyond untilWrite), midpoint, final. Its own
+    // guards come with the next step (StepReport::earlierGuard) or from guard().
     virtual StepReport step(const TimeStepControl& control, double untilWrite) = 0;
+    // The guards of the last step (waits for the device): before its state is written or exchanged.
+    virtual int guard() = 0;
     virtual double time() const = 0;
     virtual std::string describe() const = 0;   // backend, precision, template choices
     virtual std::size_t deviceBytes() const = 0;   // memory held for particle data

@@ -113,6 +113,8 @@ private:
         B::upload(id_, s.fluidId);
         for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
         for (typename B::Sequence& sequence : sortSequence_) sequence.reset();   // new arrays, or a new count
+        words_.resize(wordCount);
+        B::zero(words_, 0, wordCount);
     }
 
 public:
@@ -149,15 +151,29 @@ public:
     }
 
     // The CFL maxima come with the first rates and the guards with the corrector (solver/StepFunctors.H,
-    // ThenReduce): one pass each instead of two, and two kernel launches fewer a step.
+    // ThenReduce): one pass each instead of two. The device is waited for once a step, for the CFL maxima,
+    // which come back with the guards of the step before: its corrector reduced them into the other guard
+    // word, and this step's sort and first rates, queued behind it, do nothing if it failed (UnlessFailed).
+    // This call then undoes its own bookkeeping and reports that failure, the failed state still in place.
     StepReport step(const TimeStepControl& control, double writeTime) override {
         StepReport report;
-        sortFluid();
-        Real maxSignal = 0, maxAcceleration = 0;
-        B::max2(n_, thenReduce(rates(bodyHeight_), SignalAndAcceleration<Real, Dim>{view(), decomposed_}), maxSignal,
-                maxAcceleration);
-        report.maxSignal = maxSignal;
-        report.maxAcceleration = maxAcceleration;
+        const unsigned parity = sorts_ & 1;
+        const Real* earlierGuard = words_.data() + guardWord(parity ^ 1);
+        B::zero(words_, parity ? 0 : 2, 4);   // this step's maxima and guard word, next to each other
+        sortFluid(earlierGuard);
+        B::max2Into(n_, thenReduce(unlessFailed(rates(bodyHeight_), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+                    words_.data() + maximaWord);
+        Real words[wordCount];
+        B::read(words_, words);
+        report.earlierGuard = static_cast<int>(words[guardWord(parity ^ 1)]);
+        if (report.earlierGuard) {
+            --sorts_;
+            id_.swap(idSpare_);
+            B::zero(words_, guardWord(parity ^ 1), 1);   // a caller that steps on goes on from the failed state
+            return report;
+        }
+        report.maxSignal = words[maximaWord];
+        report.maxAcceleration = words[maximaWord + 1];
         if (reduceMaxima_) reduceMaxima_(report.maxSignal, report.maxAcceleration);
         const double untilWrite = writeTime - time_;
         const double dt = control.choose(params_.h, report.maxSignal, report.maxAcceleration, previousDeltaT_, untilWrite);
@@ -173,19 +189,19 @@ public:
             const BodyMotion& m = params_.bodies[b];
             endHeight[b] = rk2Scalar(bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
         }
-        // The first rates' kernel, its maxima not read back (no wait for the device): one rates kernel per
-        // scheme, for a block reduction's cost.
-        B::template max2Discarded<Real>(n_, thenReduce(rates(midHeight), SignalAndAcceleration<Real, Dim>{view(), decomposed_}));
+        // The midpoint rates' kernel is the first rates' (one rates kernel per scheme, for a block reduction's
+        // cost); its maxima, into the words already read, are not wanted.
+        B::max2Into(n_, thenReduce(unlessFailed(rates(midHeight), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+                    words_.data() + maximaWord);
         GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
                                     Real(params_.rho0 * (1 + params_.densityBand)), decomposed_};
         for (int d = 0; d < Dim; ++d) {
             guard.lo[d] = Real(params_.domainMin[d]);
             guard.hi[d] = Real(params_.domainMax[d]);
         }
-        Real worst = 0, unused = 0;
-        if (symplectic_) B::max2(n_, thenReduce(CorrectSymplectic<Real, Dim>{view(), Real(dt)}, guard), worst, unused);
-        else B::max2(n_, thenReduce(CorrectFullStep<Real, Dim>{view(), Real(dt)}, guard), worst, unused);
-        report.guard = static_cast<int>(worst);
+        Real* guardOut = words_.data() + guardWord(parity);
+        if (symplectic_) B::max2Into(n_, thenReduce(CorrectSymplectic<Real, Dim>{view(), Real(dt)}, guard), guardOut);
+        else B::max2Into(n_, thenReduce(CorrectFullStep<Real, Dim>{view(), Real(dt)}, guard), guardOut);
         last_ = {time_, previousDeltaT_, bodyHeight_};
         bodyHeight_ = endHeight;
 
@@ -195,9 +211,16 @@ public:
         return report;
     }
 
+    int guard() override {
+        Real words[wordCount];
+        B::read(words_, words);
+        return static_cast<int>(words[guardWord((sorts_ & 1) ^ 1)]);   // the last sort's step
+    }
+
     // The start-of-step state is still in x0/u0/rho0 (the step only wrote the current state after it).
     void restorePreviousStep() override {
         B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
+        B::zero(words_, 0, wordCount);
         time_ = last_.time;
         previousDeltaT_ = last_.previousDeltaT;
         bodyHeight_ = last_.bodyHeight;
@@ -225,7 +248,7 @@ public:
             bytes += x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
                      xLow_[d].bytes() + xLow0_[d].bytes() +
                      solidX_[d].bytes() + solidNormal_[d].bytes();
-        return bytes + sortScratch_.bytes();
+        return bytes + sortScratch_.bytes() + words_.bytes();
     }
 
 private:
@@ -254,13 +277,15 @@ private:
     // all fields into that order, as the start of the step; neighbours are then close in memory. The same
     // launches every step, so the device replays them as one (backends/CudaBackend.cuh, Sequence): one
     // sequence for each way round the two id arrays are.
-    void sortFluid() {
+    // Nothing of the state changes while the step before has failed (earlierGuard, UnlessFailed); the sort
+    // of the unchanged cells is harmless.
+    void sortFluid(const Real* earlierGuard) {
         id_.swap(idSpare_);   // the ids of the unsorted state, which the gather reads
-        sortSequence_[sorts_++ & 1].run([this] {
-            B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
+        sortSequence_[sorts_++ & 1].run([this, earlierGuard] {
+            B::forEach(n_, unlessFailed(AssignCell<Real, Dim>{view(), grid_}, earlierGuard));
             B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
-            B::forEach(n_, GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_});
-            B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
+            B::forEach(n_, unlessFailed(GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_}, earlierGuard));
+            B::forEach(n_, unlessFailed(LoadStartState<Real, Dim>{view(), eos_}, earlierGuard));
         });
     }
 
@@ -379,7 +404,13 @@ private:
     Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
     typename B::SortScratch sortScratch_;
     typename B::Sequence sortSequence_[2];
-    unsigned sorts_ = 0;
+    unsigned sorts_ = 0;   // its parity picks the sort's sequence and the step's guard word
+    // What the host reads of a step: the guards of the odd steps, the CFL maxima, the guards of the even ones
+    // (each with an unused word beside it, max2Into's second maximum). A step zeroes its maxima and guard word
+    // with one call and keeps the word of the step before, which it reads with its maxima.
+    static constexpr int wordCount = 6, maximaWord = 2;
+    static constexpr int guardWord(unsigned parity) { return parity ? 0 : 4; }
+    Array<Real> words_;
     std::vector<double> bodyHeight_;
     struct { double time; double previousDeltaT; std::vector<double> bodyHeight; } last_{};
 

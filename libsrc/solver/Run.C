@@ -202,17 +202,26 @@ int runSolve(const SolveOptions& o) {
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
         const double nextWrite = std::min(k * wi, control.endTime);
         const auto stepStart = std::chrono::steady_clock::now();
-        last = engine->step(control.timeStep, nextWrite);
-        stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
-        ++steps;
-        ++stepsSinceWrite;
+        const StepReport taken = engine->step(control.timeStep, nextWrite);
+        // A step's guards come with the next step's CFL maxima (one wait for the device a step): non-zero,
+        // the step before failed and this call did nothing; `last` is still that step's report.
+        int guard = taken.earlierGuard;
+        if (!guard) {
+            last = taken;
+            ++steps;
+            ++stepsSinceWrite;
+        }
         if (firstDeltaT == 0) firstDeltaT = last.deltaT;
         const bool landing = engine->time() == nextWrite;  // a landing step may be legitimately short
-        const bool collapsed = !landing && last.deltaT < control.timeStep.minDeltaTFraction * firstDeltaT;
+        const bool collapsed = !guard && !landing && last.deltaT < control.timeStep.minDeltaTFraction * firstDeltaT;
+        const int signal = stopSignal;
+        // What is written, or sent to the other ranks, must have passed its guards: wait for them.
+        if (!guard && (landing || signal || o.parallel)) guard = engine->guard();
+        stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
         // Every rank must take the same branch below: the guard, a signal and the master's progress
         // clock are combined over the ranks (dt, and with it `collapsed`, is already the same on all).
-        int flags[3] = {last.guard, static_cast<int>(stopSignal), partition->master() && wall() - lastProgressWall > 30};
-        const int localGuard = last.guard;
+        int flags[3] = {guard, signal, partition->master() && wall() - lastProgressWall > 30};
+        const int localGuard = guard;
         partition->agree(flags, 3);
         if (flags[0] || collapsed) {
             partition->owned(*engine, state);

@@ -163,6 +163,46 @@ TEST(GpuEngine, RestartIsBitForBitOnTheDevice) {
     EXPECT_EQ(straight.density, restarted.density);
 }
 
+// A step's guards are read with the next step's CFL maxima: on the device the next step's sort and rates
+// are already queued when the failure is seen, and must change nothing. A density band too narrow for the
+// first step fails it; the next step reports it and leaves the failed state; the restore gives back the
+// start, as uploaded (double: exactly).
+TEST(GpuEngine, FailedStepIsReportedByTheNextAndUndone) {
+    REQUIRE_GPU();
+    sphtest::TempDir dir("gpu_guard");
+    sphtest::copyTutorial("scottRussellWave2D", dir.path, 1, 1);
+    MadeCase made = makeCase(dir.path, 0.02);
+    readSchemes(dir.path, made.parameters);
+    made.parameters.densityBand = 1e-9;
+    TimeStepControl control;
+    auto engine = makeEngine(Backend::cuda, 8, made.parameters);
+    engine->upload(made.state);
+    EXPECT_EQ(engine->step(control, 1e30).earlierGuard, 0);
+    EXPECT_EQ(engine->guard(), 1);
+    CaseState failed, still, restored;
+    engine->download(failed);
+    EXPECT_EQ(engine->step(control, 1e30).earlierGuard, 1);
+    engine->download(still);
+    EXPECT_EQ(still.position[0], failed.position[0]);
+    EXPECT_EQ(still.velocity[1], failed.velocity[1]);
+    EXPECT_EQ(still.density, failed.density);
+    EXPECT_EQ(still.fluidId, failed.fluidId);
+    engine->restorePreviousStep();
+    engine->download(restored);
+    std::map<int, std::size_t> uploaded;
+    for (std::size_t i = 0; i < made.state.fluidCount(); ++i) uploaded[made.state.fluidId[i]] = i;
+    ASSERT_EQ(restored.fluidCount(), made.state.fluidCount());
+    for (std::size_t i = 0; i < restored.fluidCount(); ++i) {
+        const std::size_t k = uploaded.at(restored.fluidId[i]);
+        ASSERT_EQ(restored.position[0][i], made.state.position[0][k]);
+        ASSERT_EQ(restored.position[1][i], made.state.position[1][k]);
+        ASSERT_EQ(restored.velocity[1][i], made.state.velocity[1][k]);
+        ASSERT_EQ(restored.density[i], made.state.density[k]);
+    }
+    EXPECT_EQ(restored.time, made.state.time);
+    EXPECT_EQ(engine->guard(), 0);
+}
+
 TEST(GpuEngine, OutOfMemoryIsAClearError) {
     REQUIRE_GPU();
     sphtest::TempDir dir("gpu_oom");

@@ -193,14 +193,37 @@ TEST(Engine, GuardFlagsAParticleBehindAWall) {
     }
     auto engine = makeHostEngine(8, p);
     engine->upload(s);
-    const StepReport r = engine->step(TimeStepControl(), 1e9);
-    EXPECT_EQ(r.guard, 2);
+    EXPECT_EQ(engine->step(TimeStepControl(), 1e9).earlierGuard, 0);
+    EXPECT_EQ(engine->guard(), 2);
     EXPECT_EQ(engine->particlesBehindWalls(), std::vector<int>{1});
+    // The next step reports that failure and does nothing: the failed state and its wall flags stay for
+    // the diagnosis, its start for the restore.
+    CaseState failed, still, restored;
+    engine->download(failed);
+    EXPECT_EQ(engine->step(TimeStepControl(), 1e9).earlierGuard, 2);
+    engine->download(still);
+    EXPECT_EQ(still.position[1], failed.position[1]);
+    EXPECT_EQ(still.velocity[1], failed.velocity[1]);
+    EXPECT_EQ(still.fluidId, failed.fluidId);
+    EXPECT_EQ(still.time, failed.time);
+    EXPECT_GT(failed.time, 0.0);
+    EXPECT_EQ(engine->particlesBehindWalls(), std::vector<int>{1});
+    engine->restorePreviousStep();
+    engine->download(restored);
+    EXPECT_EQ(restored.time, 0.0);
+    for (std::size_t i = 0; i < restored.fluidCount(); ++i) {
+        const int k = restored.fluidId[i];
+        EXPECT_EQ(restored.position[1][i], ys[k]);
+        EXPECT_EQ(restored.velocity[1][i], 0.0);
+        EXPECT_EQ(restored.density[i], 1000.0);
+    }
+    EXPECT_EQ(engine->guard(), 0);
     // Without the crossed particle every guard passes.
     for (auto* v : {&s.position[0], &s.position[1], &s.velocity[0], &s.velocity[1], &s.density}) v->pop_back();
     s.fluidId.pop_back();
     engine->upload(s);
-    EXPECT_EQ(engine->step(TimeStepControl(), 1e9).guard, 0);
+    EXPECT_EQ(engine->step(TimeStepControl(), 1e9).earlierGuard, 0);
+    EXPECT_EQ(engine->guard(), 0);
 }
 
 TEST(Engine, FloatPositionsTakeSmallStepsFarFromTheOrigin) {
