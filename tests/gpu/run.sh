@@ -99,7 +99,7 @@ compareBase() {
 baseTests() {
   for b in "${variants[@]}"; do
     say "float GPU tests of $(basename "$b")"
-    LD_LIBRARY_PATH=$b/lib:$PWD/.gpu-libs timeout 60 "$b/bin/sphGpuTests" --gtest_filter='GpuCompare.*Float' 2>&1 |
+    SPH_SOURCE_DIR=$PWD LD_LIBRARY_PATH=$b/lib:$PWD/.gpu-libs timeout 60 "$b/bin/sphGpuTests" --gtest_filter='GpuCompare.*Float' 2>&1 |
       tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|position"
   done
 }

@@ -70,7 +70,9 @@ void writeTankCase(const std::string& c, double dp, double width, double depth, 
 }
 
 void copyTutorial(const std::string& name, const std::string& caseDir, double endTime, double writeInterval) {
-    const fs::path from = fs::path(SPH_SOURCE_DIR) / "tutorials" / name;
+    // SPH_SOURCE_DIR in the environment: a build carried away from its source tree (tests/gpu/packVariant).
+    const char* source = std::getenv("SPH_SOURCE_DIR");
+    const fs::path from = fs::path(source ? source : SPH_SOURCE_DIR) / "tutorials" / name;
     for (const char* sub : {"system", "constant"}) {
         fs::create_directories(fs::path(caseDir) / sub);
         for (const auto& e : fs::directory_iterator(from / sub))
