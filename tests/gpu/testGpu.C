@@ -43,16 +43,22 @@ FieldError compare(const CaseState& a, const CaseState& b, const PhysicsParamete
     return e;
 }
 
+// A tutorial's particles at spacing dp, with its schemes (made in a scratch case folder, removed after).
+MadeCase tutorialCase(const std::string& tutorial, double dp) {
+    sphtest::TempDir dir("gpu_" + tutorial);
+    sphtest::copyTutorial(tutorial, dir.path, 1, 1);
+    MadeCase made = makeCase(dir.path, dp);
+    readSchemes(dir.path, made.parameters);
+    return made;
+}
+
 // decomposed: the engine calls a decomposed run makes (parallel/SlabPartition.C) without MPI: the
 // fluid beyond mid-tank marked as ghosts (ids -(id + 1): left out of the maxima and the guards) and
 // the fluid replaced after every step by what was downloaded (replaceFluid). gpuCutRows: the device's rows of
 // cells (PhysicsParameters::cutRows; the CPU keeps its own choice).
 FieldError cpuAgainstGpu(const std::string& tutorial, double dp, int precisionBytes, int steps, bool decomposed = false,
                          int gpuCutRows = -1) {
-    sphtest::TempDir dir("gpu_" + tutorial);
-    sphtest::copyTutorial(tutorial, dir.path, 1, 1);
-    MadeCase made = makeCase(dir.path, dp);
-    readSchemes(dir.path, made.parameters);
+    MadeCase made = tutorialCase(tutorial, dp);
     if (decomposed) {
         const double middle = 0.5 * (made.parameters.domainMin[0] + made.parameters.domainMax[0]);
         for (std::size_t i = 0; i < made.state.fluidCount(); ++i)
@@ -140,10 +146,7 @@ TEST(GpuEngine, DecomposedEngineCallsMatchTheCpu) {
 
 TEST(GpuEngine, RestartIsBitForBitOnTheDevice) {
     REQUIRE_GPU();
-    sphtest::TempDir dir("gpu_restart");
-    sphtest::copyTutorial("scottRussellWave2D", dir.path, 1, 1);
-    MadeCase made = makeCase(dir.path, 0.02);
-    readSchemes(dir.path, made.parameters);
+    MadeCase made = tutorialCase("scottRussellWave2D", 0.02);
     TimeStepControl control;
     CaseState straight = made.state, restarted = made.state;
     auto a = makeEngine(Backend::cuda, 4, made.parameters);
@@ -169,10 +172,7 @@ TEST(GpuEngine, RestartIsBitForBitOnTheDevice) {
 // start, as uploaded (double: exactly).
 TEST(GpuEngine, FailedStepIsReportedByTheNextAndUndone) {
     REQUIRE_GPU();
-    sphtest::TempDir dir("gpu_guard");
-    sphtest::copyTutorial("scottRussellWave2D", dir.path, 1, 1);
-    MadeCase made = makeCase(dir.path, 0.02);
-    readSchemes(dir.path, made.parameters);
+    MadeCase made = tutorialCase("scottRussellWave2D", 0.02);
     made.parameters.densityBand = 1e-9;
     TimeStepControl control;
     auto engine = makeEngine(Backend::cuda, 8, made.parameters);
@@ -205,10 +205,7 @@ TEST(GpuEngine, FailedStepIsReportedByTheNextAndUndone) {
 
 TEST(GpuEngine, OutOfMemoryIsAClearError) {
     REQUIRE_GPU();
-    sphtest::TempDir dir("gpu_oom");
-    sphtest::copyTutorial("damBreak3D", dir.path, 1, 1);
-    MadeCase made = makeCase(dir.path, 0.01);  // about 75 000 fluid particles: several MiB on the device
-    readSchemes(dir.path, made.parameters);
+    MadeCase made = tutorialCase("damBreak3D", 0.01);  // about 75 000 fluid particles: several MiB on the device
     std::vector<void*> hog = sphtest::hogDeviceMemory(std::size_t(2) << 20);
     std::string message;
     try {
