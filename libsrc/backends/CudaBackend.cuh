@@ -5,7 +5,6 @@
 #include <cuda_runtime.h>
 #include <cub/cub.cuh>
 #include <cstddef>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -27,20 +26,19 @@ __global__ void forEachKernel(int n, F f) {
 }
 
 // Non-negative IEEE values order like their bit patterns, so an integer atomicMax finds the float
-// maximum (and a NaN, whose pattern is above +inf, wins: a blow-up is never hidden).
+// maximum (and a NaN, whose pattern is above +inf, wins: a blow-up is never hidden). The host reads the
+// words back as the reals they are.
 template <class Real>
 struct MaxBits;
 template <>
 struct MaxBits<float> {
     using Bits = unsigned int;
     __device__ static Bits bits(float x) { return __float_as_uint(x); }
-    static float value(Bits b) { float x; std::memcpy(&x, &b, sizeof x); return x; }
 };
 template <>
 struct MaxBits<double> {
     using Bits = unsigned long long;
     __device__ static Bits bits(double x) { return static_cast<Bits>(__double_as_longlong(x)); }
-    static double value(Bits b) { double x; std::memcpy(&x, &b, sizeof x); return x; }
 };
 
 // One thread per element, as forEachKernel, so that a heavy functor (the rates with their CFL maxima) keeps

@@ -276,9 +276,8 @@ private:
     // Sort the fluid by cell (stable, so the order, and with it every sum, is reproducible) and gather
     // all fields into that order, as the start of the step; neighbours are then close in memory. The same
     // launches every step, so the device replays them as one (backends/CudaBackend.cuh, Sequence): one
-    // sequence for each way round the two id arrays are.
-    // Nothing of the state changes while the step before has failed (earlierGuard, UnlessFailed); the sort
-    // of the unchanged cells is harmless.
+    // sequence for each way round the two id arrays are. While the step before has failed (earlierGuard,
+    // UnlessFailed) nothing of the state changes; the radix sort of the unchanged cells is harmless.
     void sortFluid(const Real* earlierGuard) {
         id_.swap(idSpare_);   // the ids of the unsorted state, which the gather reads
         sortSequence_[sorts_++ & 1].run([this, earlierGuard] {
