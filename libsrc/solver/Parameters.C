@@ -10,6 +10,13 @@ double PhysicsParameters::gravityMagnitude() const {
     return std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
 }
 
+std::array<double, 3> PhysicsParameters::up() const {
+    const double g = gravityMagnitude();
+    std::array<double, 3> u{0, 0, 0};
+    for (int d = 0; d < 3; ++d) u[d] = g > 0 ? -gravity[d] / g : 0.0;
+    return u;
+}
+
 double PhysicsParameters::repulsionStrength() const {
     const double scale = repulsionScale == "hydrostatic" ? gravityMagnitude() * stillWaterDepth : soundSpeed() * soundSpeed();
     return repulsionCoefficient * scale / h;

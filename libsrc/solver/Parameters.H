@@ -1,6 +1,7 @@
 // Everything an engine needs to advance the particles, gathered once from the case dictionaries.
 // Plain data (double precision); each engine converts to its own precision.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 #include "bodies/BodyMotion.H"
@@ -45,6 +46,8 @@ struct PhysicsParameters {
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }
     double gravityMagnitude() const;
+    // The unit vector against gravity (zero without gravity): what "height" and "depth" are measured along.
+    std::array<double, 3> up() const;
     double repulsionStrength() const;   // A of the repulsive walls [m/s^2]
     bool diffusive() const { return densityDiffusion != "none" && delta > 0; }
 };
