@@ -140,7 +140,7 @@ struct CudaBackend {
 
     // Raises the device words out[0] and out[1] to the two maxima of f(i) -> (a, b) over i < n (the words start
     // at 0: zero), without waiting for them: the step reads its words back once (read), so the device runs
-    // ahead of the host until then. The functor may also do the work of a step (solver/StepFunctors.H, ThenReduce).
+    // ahead of the host until then. The functor may also do the work of a step (backends/Combinators.H, ThenReduce).
     template <class Real, class F>
     static void max2Into(int n, const F& f, Real* out) {
         using Bits = typename MaxBits<Real>::Bits;

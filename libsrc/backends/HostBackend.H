@@ -34,7 +34,7 @@ struct HostBackend {
     }
 
     // Raises out[0] and out[1] to the two maxima of f(i) -> (a, b) over i < n (the words start at 0: zero);
-    // f may also do the work of a step (solver/StepFunctors.H, ThenReduce), so the loop is scheduled as forEach's.
+    // f may also do the work of a step (backends/Combinators.H, ThenReduce), so the loop is scheduled as forEach's.
     template <class Real, class F>
     static void max2Into(int n, const F& f, Real* out) {
         Real a = out[0], b = out[1];

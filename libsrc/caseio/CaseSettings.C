@@ -2,11 +2,16 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include "boundaries/Boundaries.H"
 #include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "dictionary/Dictionary.H"
+#include "diffusion/Diffusions.H"
 #include "eos/Tait.H"
+#include "integrators/Integrators.H"
+#include "kernels/Kernels.H"
+#include "viscosity/Viscosities.H"
 #include "vtkio/VtkWriter.H"
 
 namespace sph {
@@ -63,46 +68,46 @@ void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
     for (int d = 0; d < 3; ++d) p.gravity[d] = d < p.dimension ? g[d] : 0.0;
 }
 
+namespace {
+
+// The `<name>Coeffs` sub-dictionaries every entry of a table may have.
+template <class... Entries>
+void addCoeffsNames(TypeList<Entries...>, std::vector<std::string>& keys) {
+    for (const char* name : {Entries::coeffsName...})
+        if (name) keys.push_back(name);
+}
+
+// The entry of the table `List` that `key` names, with its coefficients read into `coeffs` by the entry itself.
+template <class List>
+std::string readSelection(const Dictionary& dict, const std::string& key, const std::string& fallback,
+                          const PhysicsParameters& p, Coefficients& coeffs) {
+    const std::string name = fallback.empty() ? dict.word(key, typeNames(List{})) : dict.word(key, typeNames(List{}), fallback);
+    withType(List{}, name, [&](auto entry) {
+        using Entry = typename decltype(entry)::type;
+        coeffs = Coefficients();
+        if (Entry::coeffsName && (Entry::coeffsRequired || dict.found(Entry::coeffsName)))
+            Entry::read(dict.subDict(Entry::coeffsName), p, coeffs);
+    });
+    return name;
+}
+
+} // namespace
+
 void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/sphSchemes");
-    dict.checkKeys({"kernel", "viscosity", "artificialCoeffs", "laminarCoeffs", "densityDiffusion", "deltaSPHCoeffs",
-                    "boundary", "repulsiveCoeffs", "integrator", "neighbourSearch"});
-    p.kernel = dict.word("kernel", {"cubicSpline", "wendlandC2"});
-    p.viscosity = dict.word("viscosity", {"artificial", "laminar", "none"});
-    if (p.viscosity == "laminar") {
-        const Dictionary& coeffs = dict.subDict("laminarCoeffs");
-        coeffs.checkKeys({"nu", "epsilon"});
-        p.nu = coeffs.positiveScalar("nu");
-        p.epsilon = coeffs.scalar("epsilon", 0.01);
-        if (p.epsilon <= 0) coeffs.fail("epsilon", "must be positive");
-    }
-    if (p.viscosity == "artificial") {
-        const Dictionary& coeffs = dict.subDict("artificialCoeffs");
-        coeffs.checkKeys({"tau", "epsilon"});
-        p.tau = coeffs.scalar("tau", 0.01);
-        if (p.tau < 0) coeffs.fail("tau", "must not be negative");
-        p.epsilon = coeffs.scalar("epsilon", 0.01);
-        if (p.epsilon <= 0) coeffs.fail("epsilon", "must be positive");
-    }
-    p.densityDiffusion = dict.word("densityDiffusion", {"none", "deltaSPH"}, "none");
-    if (p.densityDiffusion == "deltaSPH") {
-        p.delta = 0.1;
-        if (dict.found("deltaSPHCoeffs")) {
-            const Dictionary& coeffs = dict.subDict("deltaSPHCoeffs");
-            coeffs.checkKeys({"delta"});
-            p.delta = coeffs.positiveScalar("delta");
-        }
-    }
-    dict.word("boundary", {"repulsive"});
-    if (dict.found("repulsiveCoeffs")) {
-        const Dictionary& coeffs = dict.subDict("repulsiveCoeffs");
-        coeffs.checkKeys({"coefficient", "strength"});
-        p.repulsionCoefficient = coeffs.positiveScalar("coefficient");
-        p.repulsionScale = coeffs.word("strength", {"soundSpeed", "hydrostatic"}, "soundSpeed");
-        if (p.repulsionScale == "hydrostatic" && !(p.gravityMagnitude() > 0))
-            coeffs.fail("strength", "hydrostatic scales the walls by g d, but there is no gravity (constant/fluidProperties)");
-    }
-    p.integrator = dict.word("integrator", {"rungeKutta2", "symplectic"});
+    using V = Viscosities<double, 2>;
+    using D = Diffusions<double, 2>;
+    using W = Boundaries<double, 2>;
+    std::vector<std::string> keys = {"kernel", "viscosity", "densityDiffusion", "boundary", "integrator", "neighbourSearch"};
+    addCoeffsNames(V{}, keys);
+    addCoeffsNames(D{}, keys);
+    addCoeffsNames(W{}, keys);
+    dict.checkKeys(keys);
+    p.kernel = dict.word("kernel", typeNames(Kernels<double, 2>{}));
+    p.viscosity = readSelection<V>(dict, "viscosity", "", p, p.viscosityCoeffs);
+    p.densityDiffusion = readSelection<D>(dict, "densityDiffusion", "none", p, p.diffusionCoeffs);
+    p.boundary = readSelection<W>(dict, "boundary", "", p, p.boundaryCoeffs);
+    p.integrator = dict.word("integrator", typeNames(Integrators{}));
     if (dict.found("neighbourSearch")) {
         const Dictionary& search = dict.subDict("neighbourSearch");
         search.checkKeys({"cellsPerSupport", "chunk", "rows"});
@@ -212,9 +217,7 @@ CaseState readTimeState(const std::string& caseDir, const std::string& timeName,
 
 ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bool withSolids) {
     const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
-    const double g = p.gravityMagnitude();
-    double up[3] = {0, 0, 0};
-    for (int d = 0; d < 3; ++d) up[d] = g > 0 ? -p.gravity[d] / g : 0.0;
+    const std::array<double, 3> up = p.up();
     ParticleSnapshot snap;
     snap.dimension = s.dimension;
     snap.time = s.time;

@@ -1,8 +1,12 @@
 // Second-order Runge-Kutta (explicit midpoint), the seed's integrator: for dy/dt = f(y),
 //   y* = y_n + dt/2 f(y_n),   y_{n+1} = y_n + dt f(y*).
-// Positions use the midpoint velocity, so x_{n+1} = x_n + dt u*.
+// Positions use the midpoint velocity, so x_{n+1} = x_n + dt u*. Two rate evaluations a step: at the start
+// (which also gives the CFL maxima) and at the midpoint. The half-step predictor is shared with the
+// symplectic scheme (integrators/Symplectic.H).
 #pragma once
 #include "core/Qualifiers.H"
+#include "eos/Tait.H"
+#include "solver/FluidView.H"
 
 namespace sph {
 
@@ -12,26 +16,51 @@ SPH_HD SPH_INLINE Real rk2Midpoint(Real start, Real rate, Real halfDt) { return 
 template <class Real>
 SPH_HD SPH_INLINE Real rk2Full(Real start, Real midpointRate, Real dt) { return start + dt * midpointRate; }
 
-// A float position far from the origin cannot take a small step: at x = 4 m its spacing is 4.8e-7 m,
-// so a particle creeping at 1 mm/s with dt = 1e-4 s would never move. Float positions are therefore
-// kept as a pair, x + low, where low is the rounding remainder (Knuth's TwoSum): x_{n+1} + low_{n+1} =
-// (x_n + low_n) + step to about 48 bits. The remainder is rounded to what a double beside x holds, so
-// (double) x + low is exact and a restart from the written state splits it back into the same pair.
-template <class Real>
-SPH_HD SPH_INLINE void advanceCompensated(Real start, Real startLow, Real step, Real& x, Real& low) {
-    const Real increment = step + startLow;
-    const Real sum = start + increment;
-    const Real taken = sum - start;
-    const Real remainder = (start - (sum - taken)) + (increment - taken);
-    x = sum;
-    low = Real(double(sum) + double(remainder) - double(sum));
-}
+// Stage 1: from the start state (x0, u0, rho0: the sort left the current state there too) to the half
+// step, with the equation of state there.
+template <class Real, int Dim>
+struct PredictHalfStep {
+    FluidView<Real, Dim> f;
+    Real halfDt;
+    Tait<Real> eos;
+    SPH_HD void operator()(int i) const {
+        Vec<Real, Dim> x, u;
+        for (int d = 0; d < Dim; ++d) {
+            x[d] = rk2Midpoint(f.x0[d][i], f.u0[d][i], halfDt);  // the midpoint needs no remainder
+            u[d] = rk2Midpoint(f.u0[d][i], f.a[d][i], halfDt);
+        }
+        const Real rho = rk2Midpoint(f.rho0[i], f.drho[i], halfDt);
+        f.xRho[i] = packed<Real, Dim>(x, rho);
+        f.storeVelocityAndState(i, u, eos.pressure(rho), eos.soundSpeed(rho));
+    }
+};
 
-// The same scheme for a host-side scalar ODE (a body's height): returns y_{n+1}, and y* through mid.
-template <class Rate>
-inline double rk2Scalar(double y, double dt, const Rate& rate, double& mid) {
-    mid = y + 0.5 * dt * rate(y);
-    return y + dt * rate(mid);
-}
+struct RungeKutta2 {
+    static constexpr const char* name = "rungeKutta2";
+
+    // Stage 2: the full step from the start state with the midpoint rates. The pressure slot keeps the
+    // midpoint's until the next sort evaluates the equation of state (nothing reads it before).
+    template <class Real, int Dim>
+    struct Corrector {
+        FluidView<Real, Dim> f;
+        Real dt;
+        SPH_HD void operator()(int i) const {
+            const Packed4<Real> uP = f.uP[i];
+            Vec<Real, Dim> u;
+            for (int d = 0; d < Dim; ++d) u[d] = rk2Full(f.u0[d][i], f.a[d][i], dt);
+            const Vec<Real, Dim> x = f.advancedPosition(i, dt * vectorPart<Real, Dim>(uP));  // rk2Full with u*
+            f.xRho[i] = packed<Real, Dim>(x, rk2Full(f.rho0[i], f.drho[i], dt));
+            f.uP[i] = withVectorPart(uP, u);
+        }
+    };
+
+    // A body's height dY/dt = rate(Y) (bodies/BodyMotion.H), on the host in double: returns Y_{n+1}, and the
+    // midpoint height, where the midpoint rates see the body, through mid.
+    template <class Rate>
+    static double advanceHeight(double y, double dt, const Rate& rate, double& mid) {
+        mid = y + 0.5 * dt * rate(y);
+        return y + dt * rate(mid);
+    }
+};
 
 } // namespace sph

@@ -1,18 +1,18 @@
-// The scheme choices that change the inner loop, as one compile-time type: the kernel, the viscosity
-// (none, artificial, laminar), delta-SPH density diffusion on/off, moving bodies present or not. A scene
-// that does not use an option compiles without it (no branch, no load, no flop).
+// The scheme choices that change the inner loop, as one compile-time type: the kernel (kernels/Kernels.H),
+// the viscosity (viscosity/Viscosities.H), the density diffusion (diffusion/Diffusions.H) and the boundary
+// kind (boundaries/Boundaries.H), each an entry of its table. A scene that does not use an option compiles
+// without it (no branch, no load, no flop). What only changes a loop bound (the moving bodies) or a small
+// launch (the integrator) is chosen at run time instead, so it does not multiply the instantiations.
 #pragma once
 
 namespace sph {
 
-enum class Viscosity { none, artificial, laminar };
-
-template <class KernelType, Viscosity ViscosityKind, bool DiffusionFlag, bool BodiesFlag>
+template <class KernelType, class ViscosityType, class DiffusionType, class BoundaryType>
 struct Scheme {
     using Kernel = KernelType;
-    static constexpr Viscosity viscosity = ViscosityKind;
-    static constexpr bool diffusion = DiffusionFlag;
-    static constexpr bool bodies = BodiesFlag;
+    using Viscosity = ViscosityType;
+    using Diffusion = DiffusionType;
+    using Boundary = BoundaryType;
 };
 
 } // namespace sph

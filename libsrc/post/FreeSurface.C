@@ -7,8 +7,7 @@
 #include "core/Vec.H"
 #include "dictionary/Dictionary.H"
 #include "grid/CellGrid.H"
-#include "kernels/CubicSpline.H"
-#include "kernels/WendlandC2.H"
+#include "kernels/Kernels.H"
 
 namespace sph {
 
@@ -140,9 +139,8 @@ void detect(const ParticleSnapshot& s, const PhysicsParameters& p, const FreeSur
 template <int Dim>
 void detectDim(const ParticleSnapshot& s, const PhysicsParameters& p, const FreeSurfaceSettings& settings,
                FreeSurface& out) {
-    if (p.kernel == CubicSpline<double, Dim>::name) return detect<Dim, CubicSpline<double, Dim>>(s, p, settings, out);
-    if (p.kernel == WendlandC2<double, Dim>::name) return detect<Dim, WendlandC2<double, Dim>>(s, p, settings, out);
-    throw FatalError("free-surface detection: unknown kernel '" + p.kernel + "'");
+    selectType<Kernels<double, Dim>>("kernel", p.kernel,
+                                     [&](auto kernel) { detect<Dim, typename decltype(kernel)::type>(s, p, settings, out); });
 }
 
 } // namespace

@@ -149,7 +149,7 @@ int runBenchmark(const BenchmarkOptions& o) {
                 for (int k = 0; k < count && !failed; ++k) failed = engine->step(control, 1e30).earlierGuard != 0;
                 if (failed || engine->guard())
                     throw FatalError("a benchmark step (" + row.precision + ", " + row.backend + ", dp " + std::to_string(dp) +
-                                     ") failed its guards (solver/StepFunctors.H, GuardCheck)");
+                                     ") failed its guards (solver/Guards.H)");
             };
             steps(5);   // warm-up (first launches, caches)
             const auto start = std::chrono::steady_clock::now();

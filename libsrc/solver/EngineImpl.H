@@ -1,5 +1,6 @@
-// The generic engine: one RK2 step of the whole particle system on backend B, for a dimension,
-// precision, kernel, viscosity switch and bodies switch fixed at compile time. Included by the host
+// The generic engine: one step of the whole particle system on backend B, for a dimension, precision and
+// scheme (kernel, viscosity, density diffusion, boundary kind: interactions/Scheme.H) fixed at compile time;
+// the integrator and the moving bodies are chosen at run time. Included by the host
 // instantiation (solver/HostEngines.C, g++) and the CUDA one (solver/CudaEngines.cu, nvcc), so both
 // backends run exactly these lines. The host touches particle data only in upload() and download().
 #pragma once
@@ -10,33 +11,25 @@
 #include "bodies/BodyMotion.H"
 #include "core/FatalError.H"
 #include "solver/Engine.H"
-#include "solver/StepFunctors.H"
+#include "backends/Combinators.H"
+#include "integrators/Integrators.H"
+#include "solver/Guards.H"
+#include "solver/Rates.H"
+#include "solver/SortFunctors.H"
 
 namespace sph {
 
 template <class B, class Real, int Dim, class S>
 class EngineImpl final : public Engine {
-    using Kernel = typename S::Kernel;
     template <class T>
     using Array = typename B::template Array<T>;
 
 public:
     explicit EngineImpl(const PhysicsParameters& p)
-        : params_(p), kernel_(p.h), eos_(p.rho0, p.P0, p.gamma, p.chi) {
-        const double c0 = p.soundSpeed();
-        const double viscosityCoefficient = S::viscosity == Viscosity::laminar ? 4 * p.nu : p.tau;
-        pair_ = FluidPair<Real, Dim, S>{kernel_, Real(p.mass), Real(p.h), Real(viscosityCoefficient), Real(p.epsilon * p.h * p.h),
-                                        Real(2 * p.delta * p.h * c0), {}};
-        for (int d = 0; d < Dim; ++d) pair_.rhoGravityOverC2[d] = Real(p.rho0 * p.gravity[d] / (c0 * c0));
-        const double g = p.gravityMagnitude();
-        for (int d = 0; d < 3; ++d) up_[d] = g > 0 ? -p.gravity[d] / g : 0.0;
-        wall_ = RepulsiveWall<Real, Dim>{Real(p.repulsionStrength()), Real(0.5 / p.h),
-                                         Real(p.solidSpacing), Real(3.14159265358979323846 / p.solidSpacing), Real(1.0 / p.solidSpacing),
-                                         Real(p.stillWaterLevel), Real(1.0 / p.stillWaterDepth), Real(20.0 / c0), {}};
-        for (int d = 0; d < Dim; ++d) {
-            gravity_[d] = Real(p.gravity[d]);
-            wall_.up[d] = Real(up_[d]);
-        }
+        : params_(p), eos_(p.rho0, p.P0, p.gamma, p.chi), pair_(p), wall_(p), integrator_(typeIndex<Integrators>(p.integrator)) {
+        if (integrator_ < 0)
+            throw FatalError("unknown integrator '" + p.integrator + "'; expected " + choices<Integrators>());
+        for (int d = 0; d < Dim; ++d) gravity_[d] = Real(p.gravity[d]);
         grid_ = CellGrid<Real, Dim>::forSupport(p.domainMin, p.domainMax, p.supportRadius(), p.cellsPerSupport);
     }
 
@@ -150,7 +143,7 @@ public:
         s.solidId = solidHost_.solidId;
     }
 
-    // The CFL maxima come with the first rates and the guards with the corrector (solver/StepFunctors.H,
+    // The CFL maxima come with the first rates and the guards with the corrector (backends/Combinators.H,
     // ThenReduce): one pass each instead of two. The device is waited for once a step, for the CFL maxima,
     // which come back with the guards of the step before: its corrector reduced them into the other guard
     // word, and this step's sort and first rates, queued behind it, do nothing if it failed (UnlessFailed).
@@ -184,11 +177,16 @@ public:
         report.deltaT = dt;
 
         B::forEach(n_, PredictHalfStep<Real, Dim>{view(), Real(0.5 * dt), eos_});
+        // The bodies move by the fluid's integrator: their heights at the midpoint rates and at the step's end.
         std::vector<double> midHeight(bodyHeight_.size()), endHeight(bodyHeight_.size());
-        for (std::size_t b = 0; b < bodyHeight_.size(); ++b) {
-            const BodyMotion& m = params_.bodies[b];
-            endHeight[b] = rk2Scalar(bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
-        }
+        forEachType(Integrators{}, [&](auto integrator, int index) {
+            if (index != integrator_) return;
+            for (std::size_t b = 0; b < bodyHeight_.size(); ++b) {
+                const BodyMotion& m = params_.bodies[b];
+                endHeight[b] = decltype(integrator)::type::advanceHeight(
+                    bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
+            }
+        });
         // The midpoint rates' kernel is the first rates' (one rates kernel per scheme, for a block reduction's
         // cost); its maxima, into the words already read, are not wanted.
         B::max2Into(n_, thenReduce(unlessFailed(rates(midHeight), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
@@ -200,8 +198,10 @@ public:
             guard.hi[d] = Real(params_.domainMax[d]);
         }
         Real* guardOut = words_.data() + guardWord(parity);
-        if (symplectic_) B::max2Into(n_, thenReduce(CorrectSymplectic<Real, Dim>{view(), Real(dt)}, guard), guardOut);
-        else B::max2Into(n_, thenReduce(CorrectFullStep<Real, Dim>{view(), Real(dt)}, guard), guardOut);
+        forEachType(Integrators{}, [&](auto integrator, int index) {
+            using Corrector = typename decltype(integrator)::type::template Corrector<Real, Dim>;
+            if (index == integrator_) B::max2Into(n_, thenReduce(Corrector{view(), Real(dt)}, guard), guardOut);
+        });
         last_ = {time_, previousDeltaT_, bodyHeight_};
         bodyHeight_ = endHeight;
 
@@ -232,10 +232,9 @@ public:
     std::string describe() const override {
         std::ostringstream o;
         o << B::name << ", " << (sizeof(Real) == 4 ? "float" : "double") << ", " << Dim << "D, kernel "
-          << Kernel::name << ", viscosity "
-          << (S::viscosity == Viscosity::artificial ? "artificial" : S::viscosity == Viscosity::laminar ? "laminar" : "none")
-          << ", " << params_.integrator << ", density diffusion "
-          << (S::diffusion ? "delta-SPH" : "none") << ", " << (S::bodies ? "moving bodies" : "no moving body");
+          << S::Kernel::name << ", viscosity " << S::Viscosity::name << ", density diffusion " << S::Diffusion::name
+          << ", boundary " << S::Boundary::name << ", " << params_.integrator << ", " << params_.bodies.size()
+          << " moving bod" << (params_.bodies.size() == 1 ? "y" : "ies");
         return o.str();
     }
 
@@ -312,7 +311,6 @@ private:
         const int groups = 1 + static_cast<int>(params_.bodies.size());
         if (groups > maxSolidGroups)
             throw FatalError("at most " + std::to_string(maxSolidGroups - 1) + " moving bodies are supported");
-        if (!S::bodies && groups > 1) throw FatalError("internal: engine without bodies given a case with bodies");
         solidHost_ = CaseState();
         std::vector<int> groupCellStart;
         SolidView<Real, Dim> view{};
@@ -381,21 +379,20 @@ private:
     }
 
     PhysicsParameters params_;
-    Kernel kernel_;
     Tait<Real> eos_;
-    FluidPair<Real, Dim, S> pair_{};
-    RepulsiveWall<Real, Dim> wall_{};
+    FluidPair<Real, Dim, S> pair_;
+    typename S::Boundary wall_;
+    int integrator_;   // its place in Integrators
     Vec<Real, Dim> gravity_{};
-    bool symplectic_ = params_.integrator == "symplectic";
     bool decomposed_ = false;
     MaximaReduction reduceMaxima_;
     CellGrid<Real, Dim> grid_{};
-    double up_[3] = {0, 0, 0};
+    std::array<double, 3> up_ = params_.up();
 
     double time_ = 0, previousDeltaT_ = 0;
     std::int64_t step_ = 0;
     int n_ = 0;
-    Array<Packed4<Real>> xRho_, uP_;   // the current state (solver/StepFunctors.H, FluidView)
+    Array<Packed4<Real>> xRho_, uP_;   // the current state (solver/FluidView.H)
     Array<Real> x0_[Dim], u0_[Dim], a_[Dim];
     static constexpr bool compensated = FluidView<Real, Dim>::compensated;
     Array<Real> xLow_[Dim], xLow0_[Dim];   // float only: remainders of x and x0 (empty in double)

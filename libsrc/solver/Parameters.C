@@ -17,11 +17,6 @@ std::array<double, 3> PhysicsParameters::up() const {
     return u;
 }
 
-double PhysicsParameters::repulsionStrength() const {
-    const double scale = repulsionScale == "hydrostatic" ? gravityMagnitude() * stillWaterDepth : soundSpeed() * soundSpeed();
-    return repulsionCoefficient * scale / h;
-}
-
 double TimeStepControl::choose(double h, double maxSignal, double maxAcceleration, double previous,
                                double untilWrite) const {
     double dt = maxDeltaT;

@@ -5,10 +5,11 @@
 #include <string>
 #include <vector>
 #include "bodies/BodyMotion.H"
+#include "dictionary/Coefficients.H"
 
 namespace sph {
 
-constexpr int maxNeighbourChunk = 32;   // the bits of the rates loop's candidate mask (solver/StepFunctors.H)
+constexpr int maxNeighbourChunk = 32;   // the bits of the rates loop's candidate mask (solver/Rates.H)
 
 // The words of neighbourSearch.rows (and sphBenchmark -rows), indexed by PhysicsParameters::cutRows.
 constexpr const char* rowsWords[2] = {"full", "sphere"};
@@ -21,17 +22,17 @@ struct PhysicsParameters {
     // fluid
     double rho0 = 1000, gamma = 7, P0 = 0, chi = 0;
     double gravity[3] = {0, 0, 0};
-    // schemes
+    // schemes: the entry chosen on each axis by name (the tables: kernels/Kernels.H, viscosity/Viscosities.H,
+    // diffusion/Diffusions.H, boundaries/Boundaries.H, integrators/Integrators.H) and the coefficients its
+    // sphSchemes sub-dictionary gave (the entry reads them, with its own keys, defaults and bounds)
     std::string kernel = "cubicSpline";
-    std::string viscosity = "artificial";  // artificial | laminar | none
-    double tau = 0.01, epsilon = 0.01;
-    double nu = 1e-6;                      // kinematic viscosity for laminar [m^2/s]
-    std::string integrator = "rungeKutta2";  // rungeKutta2 | symplectic
-    std::string densityDiffusion = "none";  // none | deltaSPH
-    double delta = 0.1;
-    double repulsionCoefficient = 0.01;  // A = coefficient x scale / h, the scale by repulsionScale:
-    std::string repulsionScale = "soundSpeed";  // soundSpeed: c0^2 (Monaghan-Kos); hydrostatic: g d, the
-                                         // load the walls hold, so the walls do not stiffen with c0
+    std::string viscosity = "artificial";
+    Coefficients viscosityCoeffs;
+    std::string densityDiffusion = "none";
+    Coefficients diffusionCoeffs;
+    std::string boundary = "repulsive";
+    Coefficients boundaryCoeffs;
+    std::string integrator = "rungeKutta2";
     double solidSpacing = 0;             // boundary particle spacing (Monaghan-Kos db)
     double stillWaterLevel = 0;          // height of the initial free surface (Monaghan-Kos eps(z))
     double stillWaterDepth = 1;          // h0: initial depth of the fluid
@@ -48,8 +49,6 @@ struct PhysicsParameters {
     double gravityMagnitude() const;
     // The unit vector against gravity (zero without gravity): what "height" and "depth" are measured along.
     std::array<double, 3> up() const;
-    double repulsionStrength() const;   // A of the repulsive walls [m/s^2]
-    bool diffusive() const { return densityDiffusion != "none" && delta > 0; }
 };
 
 // Time-step control (host side): seed's CFL condition, cut at once, grown by at most 20% a step,

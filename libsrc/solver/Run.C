@@ -15,6 +15,7 @@
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "solver/Engine.H"
+#include "solver/Guards.H"
 #include "solver/Partition.H"
 #include "parallel/SlabPartition.H"
 
@@ -60,27 +61,27 @@ TimeDirectory startDirectory(const std::string& caseDir, const SolveOptions& o, 
                      timeName(c.startTime) + " (startFrom startTime)");
 }
 
-// Names the violated guard and the first offending particles (id, position, field and value).
+// Names the violated guard and the first offending particles (id, position, field and value), by the rule the
+// device checked (solver/Guards.H).
 std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double band, const std::vector<int>& behind) {
     std::ostringstream o;
     int shown = 0, count = 0;
+    const double rhoMin = p.rho0 * (1 - band), rhoMax = p.rho0 * (1 + band);
     for (std::size_t i = 0; i < s.fluidCount(); ++i) {
-        std::string problem;
-        bool finite = std::isfinite(s.density[i]);
-        bool inside = true;
+        double x[3], u[3];
         for (int d = 0; d < s.dimension; ++d) {
-            finite = finite && std::isfinite(s.position[d][i]) && std::isfinite(s.velocity[d][i]);
-            inside = inside && s.position[d][i] >= p.domainMin[d] && s.position[d][i] <= p.domainMax[d];
+            x[d] = s.position[d][i];
+            u[d] = s.velocity[d][i];
         }
-        if (!finite) problem = "non-finite value";
-        else if (!inside) problem = "left the domain";
-        else if (std::find(behind.begin(), behind.end(), s.fluidId[i]) != behind.end()) problem = "crossed a wall";
-        else if (std::abs(s.density[i] / p.rho0 - 1) > band)
-            problem = "density outside rho0 (1 +- " + std::to_string(band) + ")";
-        if (problem.empty()) continue;
+        const bool behindWall = std::find(behind.begin(), behind.end(), s.fluidId[i]) != behind.end();
+        const int code = s.dimension == 2 ? guardCode<double, 2>(x, u, s.density[i], behindWall, p.domainMin, p.domainMax, rhoMin, rhoMax)
+                                          : guardCode<double, 3>(x, u, s.density[i], behindWall, p.domainMin, p.domainMax, rhoMin, rhoMax);
+        if (code == guardPassed) continue;
         ++count;
         if (shown++ < 5) {
-            o << "\n    particle id " << s.fluidId[i] << ": " << problem << ", position (";
+            o << "\n    particle id " << s.fluidId[i] << ": "
+              << (code == guardDensity ? "density outside rho0 (1 +- " + std::to_string(band) + ")" : guardMeaning(code))
+              << ", position (";
             for (int d = 0; d < s.dimension; ++d) o << (d ? " " : "") << s.position[d][i];
             o << "), velocity (";
             for (int d = 0; d < s.dimension; ++d) o << (d ? " " : "") << s.velocity[d][i];

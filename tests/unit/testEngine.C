@@ -23,7 +23,7 @@ PhysicsParameters freeBlockParameters(int dim) {
     p.P0 = 1000 * 20 * 20 / 7.0;
     p.mass = p.rho0 * std::pow(p.dp, dim);
     p.solidSpacing = p.dp;
-    p.tau = 0.05;
+    p.viscosityCoeffs.numbers["tau"] = 0.05;
     for (int d = 0; d < 3; ++d) {
         p.domainMin[d] = -0.5;
         p.domainMax[d] = 0.5;
@@ -63,6 +63,7 @@ void checkMomentum(int dim, int perSide, const std::string& integrator = "rungeK
     PhysicsParameters p = freeBlockParameters(dim);
     p.integrator = integrator;
     p.viscosity = viscosity;
+    if (viscosity == "laminar") p.viscosityCoeffs.numbers = {{"nu", 1e-6}};
     p.densityDiffusion = "deltaSPH";
     CaseState s = freeBlock(dim, perSide, 7);
     double before[3], after[3];

@@ -2,15 +2,26 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include "eos/Tait.H"
+#include "boundaries/RepulsiveWall.H"
+#include "diffusion/Diffusions.H"
 #include "interactions/FluidPair.H"
-#include "interactions/Scheme.H"
-#include "kernels/CubicSpline.H"
-#include "kernels/WendlandC2.H"
+#include "kernels/Kernels.H"
 #include "solver/Parameters.H"
+#include "viscosity/Viscosities.H"
 
 using namespace sph;
 
 namespace {
+
+// A 2D water case for the pair terms: h, c0 and g as given, mass 0.1.
+PhysicsParameters pairParameters(double h, double c0, double g) {
+    PhysicsParameters p;
+    p.h = h;
+    p.mass = 0.1;
+    p.P0 = p.rho0 * c0 * c0 / p.gamma;
+    p.gravity[1] = -g;
+    return p;
+}
 
 // Sum of W dV over a fine lattice around the origin: the kernel's integral.
 template <class K, int Dim>
@@ -85,9 +96,11 @@ TEST(EquationOfState, TaitPressureAndSoundSpeed) {
 }
 
 TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
-    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, Viscosity::artificial, true, false>>;
-    const double h = 0.013;
-    const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0.05, 0.01 * h * h, 2 * 0.1 * h * 20, {{0, -1000 * 9.81 / 400}}};
+    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, ArtificialViscosity<double, 2>, DeltaSPH<double, 2>,
+                                             RepulsiveWall<double, 2>>>;
+    PhysicsParameters p = pairParameters(0.013, 20, 9.81);
+    p.viscosityCoeffs.numbers["tau"] = 0.05;
+    const Pair pair(p);
     Pair::Particle a{{{0.1, 0.2}}, {{0.3, -0.1}}, 1003, 420, 20.3};
     Pair::Particle b{{{0.111, 0.207}}, {{-0.2, 0.05}}, 998, -30, 19.9};
     Vec<double, 2> rab = a.x - b.x, rba = b.x - a.x;
@@ -110,9 +123,10 @@ TEST(FluidPair, MomentumExchangeIsAntisymmetric) {
 TEST(FluidPair, DensityDiffusionLeavesHydrostaticDensityAlone) {
     // Two particles one above the other with the hydrostatic density difference rho0 g dz / c0^2:
     // the corrected delta-SPH term vanishes (Fourtakas et al. 2019), the uncorrected one would not.
-    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, Viscosity::none, true, false>>;
-    const double h = 0.013, c0 = 20, g = 9.81, dz = 0.01;
-    const Pair pair{CubicSpline<double, 2>(h), 0.1, h, 0, 0.01 * h * h, 2 * 0.1 * h * c0, {{0, -1000 * g / (c0 * c0)}}};
+    using Pair = FluidPair<double, 2, Scheme<CubicSpline<double, 2>, NoViscosity<double, 2>, DeltaSPH<double, 2>,
+                                             RepulsiveWall<double, 2>>>;
+    const double c0 = 20, g = 9.81, dz = 0.01;
+    const Pair pair(pairParameters(0.013, c0, g));
     Pair::Particle upper{{{0.0, dz}}, {{0, 0}}, 1000, 0, c0};
     Pair::Particle lower{{{0.0, 0.0}}, {{0, 0}}, 1000 + 1000 * g * dz / (c0 * c0), 0, c0};
     Vec<double, 2> r = upper.x - lower.x;
@@ -127,9 +141,11 @@ TEST(FluidPair, DensityDiffusionLeavesHydrostaticDensityAlone) {
 }
 
 TEST(FluidPair, LaminarViscosityOpposesRelativeMotionAndConservesMomentum) {
-    using Pair = FluidPair<double, 2, Scheme<WendlandC2<double, 2>, Viscosity::laminar, false, false>>;
-    const double h = 0.013, nu = 1e-3;
-    const Pair pair{WendlandC2<double, 2>(h), 0.1, h, 4 * nu, 0.01 * h * h, 0, {{0, 0}}};
+    using Pair = FluidPair<double, 2, Scheme<WendlandC2<double, 2>, LaminarViscosity<double, 2>, NoDiffusion<double, 2>,
+                                             RepulsiveWall<double, 2>>>;
+    PhysicsParameters p = pairParameters(0.013, 20, 0);
+    p.viscosityCoeffs.numbers["nu"] = 1e-3;
+    const Pair pair(p);
     // Equal pressure: only viscosity acts. a moves right relative to b, side by side.
     Pair::Particle a{{{0.0, 0.01}}, {{0.2, 0}}, 1000, 0, 20};
     Pair::Particle b{{{0.0, 0.0}}, {{-0.1, 0}}, 1000, 0, 20};
@@ -143,7 +159,8 @@ TEST(FluidPair, LaminarViscosityOpposesRelativeMotionAndConservesMomentum) {
     EXPECT_EQ(accA[0], -accB[0]);
     EXPECT_NEAR(accA[1], 0.0, 1e-15);
     // Proportional to nu.
-    const Pair twice{WendlandC2<double, 2>(h), 0.1, h, 8 * nu, 0.01 * h * h, 0, {{0, 0}}};
+    p.viscosityCoeffs.numbers["nu"] = 2e-3;
+    const Pair twice(p);
     Vec<double, 2> acc2 = Vec<double, 2>::zero();
     twice.accumulate(a, b, rab, dot(rab, rab), d, diffusion, acc2);
     EXPECT_NEAR(acc2[0], 2 * accA[0], 1e-12 * std::abs(accA[0]));
@@ -156,11 +173,11 @@ TEST(Boundary, HydrostaticWallStrengthDoesNotDependOnSoundSpeed) {
     p.h = 0.013;
     p.gravity[1] = -9.81;
     p.stillWaterDepth = 0.21;
-    p.repulsionCoefficient = 1;
+    p.boundaryCoeffs.numbers["coefficient"] = 1;
     auto strengthAt = [&](double c0, const std::string& scale) {
         p.P0 = p.rho0 * c0 * c0 / p.gamma;
-        p.repulsionScale = scale;
-        return p.repulsionStrength();
+        p.boundaryCoeffs.words["strength"] = scale;
+        return RepulsiveWall<double, 2>::strengthOf(p);
     };
     EXPECT_DOUBLE_EQ(strengthAt(20, "hydrostatic"), strengthAt(40, "hydrostatic"));
     EXPECT_NEAR(strengthAt(20, "hydrostatic"), 9.81 * 0.21 / 0.013, 1e-9);

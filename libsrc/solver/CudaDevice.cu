@@ -1,14 +1,10 @@
-// The CUDA instantiations of the generic engine (nvcc compiles solver/EngineImpl.H and every physics
-// header it includes for the device), and the device queries.
-#include "backends/CudaBackend.cuh"
-#include "solver/EngineFactory.H"
+// The device queries (the CUDA engines are generated translation units: solver/EngineInstances.in).
+#include <string>
+#include <cuda_runtime.h>
+#include "core/FatalError.H"
+#include "solver/Engine.H"
 
 namespace sph {
-
-std::unique_ptr<Engine> makeCudaEngine(int precisionBytes, const PhysicsParameters& p) {
-    if (cudaDeviceCount() == 0) throw FatalError("backend cuda: no CUDA device is available");
-    return makeEngineOn<CudaBackend>(precisionBytes, p);
-}
 
 int cudaDeviceCount() {
     int count = 0;

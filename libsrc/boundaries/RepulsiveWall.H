@@ -11,14 +11,23 @@
 //            pushes about as hard as the hydrostatic pressure it holds back;
 //   eps(u_perp) = min(1, 20 |u_perp| / c0) for a particle approaching the wall (u_perp < 0), else 0. In 3D the tangential offset is split along two tangent axes and P(xi1) P(xi2) is a
 // partition of unity over a square lattice of boundary particles.
+// sphSchemes: `boundary repulsive; repulsiveCoeffs { coefficient 0.01; strength soundSpeed|hydrostatic; }`:
+// A = coefficient c0^2 / h (soundSpeed, Monaghan-Kos, the default) or coefficient g h0 / h (hydrostatic: the
+// load the walls hold, so that they do not stiffen with c0).
 #pragma once
+#include <cmath>
 #include "core/Math.H"
 #include "core/Vec.H"
+#include "solver/Parameters.H"
 
 namespace sph {
 
 template <class Real, int Dim>
 struct RepulsiveWall {
+    static constexpr const char* name = "repulsive";
+    static constexpr const char* coeffsName = "repulsiveCoeffs";
+    static constexpr bool coeffsRequired = false;
+
     Real A;
     Real invTwoH;
     Real spacing;
@@ -31,6 +40,33 @@ struct RepulsiveWall {
 
     // q is kept away from 0: a particle that reaches a wall gets a large but finite push.
     static constexpr double qMin = 0.02;
+
+    // A [m/s^2].
+    static double strengthOf(const PhysicsParameters& p) {
+        const double c0 = p.soundSpeed();
+        const double scale = p.boundaryCoeffs.word("strength", "soundSpeed") == "hydrostatic"
+                                 ? p.gravityMagnitude() * p.stillWaterDepth
+                                 : c0 * c0;
+        return p.boundaryCoeffs.number("coefficient", 0.01) * scale / p.h;
+    }
+
+    RepulsiveWall() = default;
+    explicit RepulsiveWall(const PhysicsParameters& p)
+        : A(Real(strengthOf(p))), invTwoH(Real(0.5 / p.h)), spacing(Real(p.solidSpacing)),
+          piOverSpacing(Real(3.14159265358979323846 / p.solidSpacing)), invSpacing(Real(1.0 / p.solidSpacing)),
+          stillWaterLevel(Real(p.stillWaterLevel)), invDepth(Real(1.0 / p.stillWaterDepth)),
+          twentyOverC0(Real(20.0 / p.soundSpeed())) {
+        const std::array<double, 3> u = p.up();
+        for (int d = 0; d < Dim; ++d) up[d] = Real(u[d]);
+    }
+    static void read(const Dictionary& coeffs, const PhysicsParameters& p, Coefficients& c) {
+        coeffs.checkKeys({"coefficient", "strength"});
+        readNumber(coeffs, "coefficient", Bound::positive, c);
+        if (!coeffs.found("strength")) return;
+        c.words["strength"] = coeffs.word("strength", {"soundSpeed", "hydrostatic"});
+        if (c.words["strength"] == "hydrostatic" && !(p.gravityMagnitude() > 0))
+            coeffs.fail("strength", "hydrostatic scales the walls by g d, but there is no gravity (constant/fluidProperties)");
+    }
 
     SPH_HD SPH_INLINE Real tangentialWeight(Real xi) const {
         xi = mabs(xi);

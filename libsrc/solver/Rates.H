@@ -1,0 +1,122 @@
+// The rates of one evaluation: density rate and acceleration of each fluid particle from its fluid neighbours
+// (interactions/FluidPair.H) and the boundary particles (the scheme's boundary kind), and what they give the
+// time step (the CFL maxima).
+#pragma once
+#include "grid/CellGrid.H"
+#include "interactions/FluidPair.H"
+#include "solver/FluidView.H"
+#include "solver/Parameters.H"
+
+namespace sph {
+
+// Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the boundary's force).
+template <class Real, int Dim, class S>
+struct EvaluateRates {
+    FluidView<Real, Dim> f;
+    CellGrid<Real, Dim> grid;
+    const int* cellStart;
+    SolidView<Real, Dim> s;
+    FluidPair<Real, Dim, S> pair;
+    typename S::Boundary wall;
+    Real support2;
+    Vec<Real, Dim> gravity;
+    int chunk;      // candidates tested before their pairs are evaluated, 1 .. maxNeighbourChunk
+    bool cutRows;   // rows of cells cut to the support sphere around the particle (grid/CellGrid.H)
+
+    using Particle = typename FluidPair<Real, Dim, S>::Particle;
+
+    SPH_HD SPH_INLINE Particle particle(int j) const {
+        const Packed4<Real> xRho = loadRecord(f.xRho, j), uP = loadRecord(f.uP, j);
+        Particle q;
+        q.x = vectorPart<Real, Dim>(xRho);
+        q.u = vectorPart<Real, Dim>(uP);
+        q.rho = xRho.v[3];
+        q.p = uP.v[3];
+        q.c = f.soundSpeed(uP, j);
+        return q;
+    }
+
+    SPH_HD void operator()(int i) const {
+        const Particle pi = particle(i);
+        Real densitySum = Real(0), diffusionSum = Real(0);
+        Vec<Real, Dim> acceleration = Vec<Real, Dim>::zero();
+
+        // Each range is taken in chunks, in two passes: find the candidates inside the support, then
+        // evaluate those pairs. The threads of a GPU warp then run the pair terms together, about as often
+        // as the most neighbours one of them has, instead of at every candidate where any one has a hit
+        // (a quarter of the candidates are inside the support). The order of the sums is the same. Chunk 1
+        // is the plain loop, which a CPU runs faster (NOTES: benchmarks).
+        int c[Dim];
+        grid.decode(f.cell[i], c);
+        grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
+            if (chunk == 1) {
+                for (int j = begin; j < end; ++j) {
+                    const Vec<Real, Dim> rij = pi.x - f.position(j);
+                    const Real r2 = dot(rij, rij);
+                    if (r2 < support2 && j != i)
+                        pair.accumulate(pi, particle(j), rij, r2, densitySum, diffusionSum, acceleration);
+                }
+                return;
+            }
+            // The candidates inside are bits of a mask, not a list: a list indexed by a counter lives in
+            // the GPU thread's local memory (a 144-byte stack frame), the mask in one register. The particle
+            // itself is cleared from the mask once per chunk, not tested at every candidate.
+            for (int first = begin; first < end; first += chunk) {
+                const int last = end - first > chunk ? first + chunk : end;
+                unsigned inside = 0, bit = 1;
+                for (int j = first; j < last; ++j, bit <<= 1) {
+                    const Vec<Real, Dim> rij = pi.x - vectorPart<Real, Dim>(loadRecord(f.xRho, j));
+                    if (dot(rij, rij) < support2) inside |= bit;
+                }
+                if (i >= first && i < last) inside &= ~(1u << (i - first));
+                for (; inside != 0; inside &= inside - 1) {
+                    const Particle pj = particle(first + lowestSetBit(inside));
+                    const Vec<Real, Dim> rij = pi.x - pj.x;
+                    pair.accumulate(pi, pj, rij, dot(rij, rij), densitySum, diffusionSum, acceleration);
+                }
+            }
+        }, cutRows, pi.x);
+
+        // Fixed walls hold back the hydrostatic pressure, so their strength follows the depth (eps(z));
+        // a moving body drives the fluid and must not sink through the surface layer: full strength.
+        const Real wallEps = wall.depthFactor(pi.x);
+        bool behind = false;
+        for (int g = 0; g < s.groups; ++g) {
+            const Real depthEps = g == 0 ? wallEps : Real(1);
+            const SolidGroupView<Real, Dim>& group = s.group[g];
+            const Vec<Real, Dim> xg = pi.x - group.displacement;
+            const Vec<Real, Dim> ug = pi.u - group.velocity;
+            int cg[Dim];
+            group.grid.coords(xg, cg);
+            group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
+                for (int k = begin; k < end; ++k)
+                    behind |= wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), ug, depthEps,
+                                              acceleration);
+            });
+        }
+
+        acceleration += gravity;
+        f.behindWall[i] = behind;
+        store<Real, Dim>(f.a, i, acceleration);
+        f.drho[i] = pi.rho * densitySum + diffusionSum;
+    }
+};
+
+// max (c + |u|) and max |a| for the CFL condition.
+template <class Real, int Dim>
+struct SignalAndAcceleration {
+    FluidView<Real, Dim> f;
+    bool skipGhosts;   // decomposed runs: a ghost (id < 0) is another rank's particle, its rates incomplete
+    SPH_HD void operator()(int i, Real& signal, Real& acceleration) const {
+        if (skipGhosts && f.id[i] < 0) {
+            signal = acceleration = Real(0);
+            return;
+        }
+        const Packed4<Real> uP = f.uP[i];
+        const Vec<Real, Dim> u = vectorPart<Real, Dim>(uP), a = load<Real, Dim>(f.a, i);
+        signal = f.soundSpeed(uP, i) + msqrt(dot(u, u));
+        acceleration = msqrt(dot(a, a));
+    }
+};
+
+} // namespace sph
