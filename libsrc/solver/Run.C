@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include "caseio/CaseChecks.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
@@ -163,6 +164,7 @@ int runSolve(const SolveOptions& o) {
         << "Memory     : " << engine->deviceBytes() / 1048576.0 << " MiB particle data ("
         << (total ? engine->deviceBytes() / total : 0) << " bytes/particle" << (o.parallel ? ", rank 0" : "") << ")\n";
     partition->describe(log);
+    for (const std::string& warning : caseWarnings(params, control, state.time)) log << "--> SPH Warning : " << warning << "\n";
     log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
         << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n"
         << std::endl;   // flushed: whoever watches the log (or signals the run) sees that the loop has started

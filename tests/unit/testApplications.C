@@ -301,3 +301,31 @@ TEST(Guards, DensityBandIsEnforced) {
     EXPECT_EQ(r.exitCode, 3) << r.output;
     EXPECT_NE(r.output.find("density outside rho0 (1 +- 0.000001)"), std::string::npos) << r.output;
 }
+
+// A value whose consequence is absurd runs, but the log says so with the numbers (caseio/CaseChecks.H).
+TEST(Warnings, AbsurdSpeedOfSoundIsReportedWithItsTimeStep) {
+    TempDir dir("c0");
+    writeTankCase(dir.path, 0.02, 0.4, 0.2, 1e-10, 1e-10);
+    setEntry(dir.path + "/constant/fluidProperties", "speedOfSound", "1e9");
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    const RunResult r = runApp("sphSolve", "-case " + dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // c0 = 1e9 m/s against sqrt(2 g 0.2) = 1.98 m/s, and a first step of 0.2 x 0.026 / 1e9 = 5.2e-12 s.
+    EXPECT_NE(r.output.find("--> SPH Warning : speedOfSound 1e+09 m/s is 5.05e+08 x the expected flow speed 1.98 m/s"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the time step 5.2e-12 s"), std::string::npos) << r.output;
+}
+
+TEST(Warnings, SlowSpeedOfSoundIsReportedAndTenTimesTheFlowSpeedIsNot) {
+    TempDir dir("slow");
+    writeTankCase(dir.path, 0.02, 0.4, 0.2, 0.01, 0.01);
+    setEntry(dir.path + "/constant/fluidProperties", "speedOfSound", "7");
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    RunResult r = runApp("sphSolve", "-case " + dir.path);
+    EXPECT_NE(r.output.find("speedOfSound 7 m/s is only 3.53 x the expected flow speed 1.98 m/s"), std::string::npos)
+        << r.output;
+    setEntry(dir.path + "/constant/fluidProperties", "speedOfSound", "20");
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    r = runApp("sphSolve", "-case " + dir.path);
+    EXPECT_EQ(r.output.find("SPH Warning"), std::string::npos) << r.output;
+}
