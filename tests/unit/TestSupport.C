@@ -69,10 +69,14 @@ void writeTankCase(const std::string& c, double dp, double width, double depth, 
     writeFile(c + "/system/sphMakeCaseDict", make.str());
 }
 
-void copyTutorial(const std::string& name, const std::string& caseDir, double endTime, double writeInterval) {
+std::string sourceDir() {
     // SPH_SOURCE_DIR in the environment: a build carried away from its source tree (tests/gpu/packVariant).
     const char* source = std::getenv("SPH_SOURCE_DIR");
-    const fs::path from = fs::path(source ? source : SPH_SOURCE_DIR) / "tutorials" / name;
+    return source ? source : SPH_SOURCE_DIR;
+}
+
+void copyTutorial(const std::string& name, const std::string& caseDir, double endTime, double writeInterval) {
+    const fs::path from = fs::path(sourceDir()) / "tutorials" / name;
     for (const char* sub : {"system", "constant"}) {
         fs::create_directories(fs::path(caseDir) / sub);
         for (const auto& e : fs::directory_iterator(from / sub))
@@ -102,7 +106,6 @@ void setEntry(const std::string& path, const std::string& key, const std::string
     writeFile(path, out.str());
 }
 
-namespace {
 RunResult runCommand(const std::string& shellCommand) {
     const std::string command = shellCommand + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
@@ -114,7 +117,6 @@ RunResult runCommand(const std::string& shellCommand) {
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
 }
-} // namespace
 
 RunResult runApp(const std::string& app, const std::string& args) {
     return runCommand(std::string(SPH_BIN_DIR) + "/" + app + " " + args);

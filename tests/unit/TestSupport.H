@@ -24,6 +24,9 @@ std::string readFile(const std::string& path);
 void writeTankCase(const std::string& caseDir, double dp = 0.02, double width = 0.4, double depth = 0.2,
                    double endTime = 0.1, double writeInterval = 0.05, const std::string& precision = "double");
 
+// The source tree: $SPH_SOURCE_DIR where set (a build carried away from it), else the one it was built from.
+std::string sourceDir();
+
 // The Scott Russell tutorial's dictionaries copied into caseDir, with controlDict endTime/writeInterval replaced.
 void copyTutorial(const std::string& name, const std::string& caseDir, double endTime, double writeInterval);
 
@@ -34,6 +37,8 @@ struct RunResult {
     int exitCode;
     std::string output;  // stdout and stderr together
 };
+// Runs a shell command line (its output: stdout and stderr together).
+RunResult runCommand(const std::string& shellCommand);
 // Runs an application from the build's bin directory with arguments (a shell-quoted string).
 RunResult runApp(const std::string& app, const std::string& args);
 
