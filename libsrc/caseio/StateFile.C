@@ -9,6 +9,8 @@ namespace sph {
 
 namespace {
 
+// The scripts read this format through etc/python/sphState.py: a change here is made there too
+// (tests/unit/testStateReader.C fails while the two disagree).
 constexpr char magic[8] = {'S', 'P', 'H', 'S', 'T', 'A', 'T', 'E'};
 // Version 2: positions are always double (a float run's positions carry their rounding remainders,
 // integrators/RungeKutta2.H); velocity and density in the run's precision.
