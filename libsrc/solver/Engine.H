@@ -20,6 +20,14 @@ struct StepReport {
     int earlierGuard = 0;
 };
 
+// The ranges of the fluid's fields now, reduced where the particles are (a few words come back): for the run
+// summaries of function objects (fieldMinMax).
+struct FieldExtremes {
+    double minDensity = 0, maxDensity = 0;
+    double minPressure = 0, maxPressure = 0;   // from the densities by the equation of state (monotonic)
+    double maxSpeed = 0;
+};
+
 class Engine {
 public:
     virtual ~Engine() = default;
@@ -43,6 +51,7 @@ public:
     virtual StepReport step(const TimeStepControl& control, double untilWrite) = 0;
     // The guards of the last step (waits for the device): before its state is written or exchanged.
     virtual int guard() = 0;
+    virtual FieldExtremes extremes() = 0;
     virtual double time() const = 0;
     virtual std::string describe() const = 0;   // backend, precision, template choices
     virtual std::size_t deviceBytes() const = 0;   // memory held for particle data

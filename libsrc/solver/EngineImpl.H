@@ -227,6 +227,26 @@ public:
         --step_;
     }
 
+    // Two reductions of maxima (the backends reduce non-negative values): rho and 1/rho, |u|. The words are the
+    // maxima's own, between steps (a step zeroes them before it uses them).
+    FieldExtremes extremes() override {
+        Real words[wordCount];
+        B::zero(words_, maximaWord, 2);
+        B::max2Into(n_, DensityExtremes<Real, Dim>{view()}, words_.data() + maximaWord);
+        B::read(words_, words);
+        FieldExtremes e;
+        e.maxDensity = words[maximaWord];
+        e.minDensity = 1 / double(words[maximaWord + 1]);
+        B::zero(words_, maximaWord, 2);
+        B::max2Into(n_, SpeedMaximum<Real, Dim>{view()}, words_.data() + maximaWord);
+        B::read(words_, words);
+        e.maxSpeed = words[maximaWord];
+        const Tait<double> eos(params_.rho0, params_.P0, params_.gamma, params_.chi);
+        e.minPressure = eos.pressure(e.minDensity);
+        e.maxPressure = eos.pressure(e.maxDensity);
+        return e;
+    }
+
     double time() const override { return time_; }
 
     std::string describe() const override {

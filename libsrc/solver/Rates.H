@@ -119,4 +119,25 @@ struct SignalAndAcceleration {
     }
 };
 
+// max rho and max 1/rho (so min rho: the backends reduce maxima of non-negative values), for FieldExtremes.
+template <class Real, int Dim>
+struct DensityExtremes {
+    FluidView<Real, Dim> f;
+    SPH_HD void operator()(int i, Real& rho, Real& inverse) const {
+        rho = f.density(i);
+        inverse = Real(1) / rho;
+    }
+};
+
+// max |u|, for FieldExtremes.
+template <class Real, int Dim>
+struct SpeedMaximum {
+    FluidView<Real, Dim> f;
+    SPH_HD void operator()(int i, Real& speed, Real& unused) const {
+        const Vec<Real, Dim> u = f.velocity(i);
+        speed = msqrt(dot(u, u));
+        unused = Real(0);
+    }
+};
+
 } // namespace sph
