@@ -1,15 +1,29 @@
-#include "post/HydrostaticPressure.H"
+// sphError's solution hydrostatic (2D and 3D): the fluid particles' pressure against still water's,
+//     p_h = chi + rho0 |g| (level - height),   height = x . up,  up = -g/|g|,
+// by the form of seed Eq. 15, sum_i |p_h,i - p_i| / sum_i |p_h,i|: how far a tank that should be at rest
+// is from rest in its pressure field (the pressure noise of weakly compressible SPH, the walls' settling).
+// In hydrostaticCoeffs:
+//     level      case (constant/particleProperties stillWaterLevel: the top of the initial fluid) | a height [m]
+//                | fit (at each time, the median of height + (p - chi)/(rho0 |g|) over the particles: the
+//                level of least summed |difference|, so that water the walls lifted by their gap is
+//                compared with still water of its own level)
+//     window     (xMin xMax): the fluid particles compared, by their x
+//     startTime  times before it are skipped
+// The samples are (height, pressure) per fluid particle, read from <time>/particles.bin. error.csv's
+// columns: level, level_source (fitted | given).
 #include <algorithm>
 #include <cmath>
 #include "caseio/CaseSettings.H"
 #include "core/Text.H"
 #include "dictionary/Dictionary.H"
+#include "post/SurfaceError.H"
 
 namespace sph {
 
-void readHydrostaticCoeffs(const Dictionary& dict, const Dictionary& c, const PhysicsParameters& p,
-                           SurfaceErrorSettings& s) {
-    c.checkKeys({"level", "window", "startTime"});
+namespace {
+
+void readHydrostaticCoeffs(const Dictionary& dict, const Dictionary& c, const std::string&, SurfaceErrorSettings& s) {
+    const PhysicsParameters& p = s.physics;
     if (!(p.gravityMagnitude() > 0)) dict.fail("solution", "hydrostatic needs gravity (constant/fluidProperties)");
     const std::vector<Token>& level = c.tokens("level");
     const bool word = level.size() == 1 && level[0].kind == Token::Word;
@@ -17,6 +31,11 @@ void readHydrostaticCoeffs(const Dictionary& dict, const Dictionary& c, const Ph
     if (word && (level[0].text == "case" || s.fitLevel)) s.stillWaterLevel = p.stillWaterLevel;
     else s.stillWaterLevel = c.scalar("level");
     readWindowAndStartTime(c, s);
+}
+
+std::string describeHydrostatic(const SurfaceErrorSettings& s) {
+    return ", level " + (s.fitLevel ? std::string("fitted") : number(s.stillWaterLevel) + " m") +
+           ", the fluid particles' pressure in " + windowDescription(s);
 }
 
 SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorSettings& s) {
@@ -32,6 +51,7 @@ SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorS
     kind.sampleAxis = "height [m]";
     kind.valueAxis = "pressure [Pa]";
     kind.errorTitle = "Relative error of the pressure against still water (seed Eq. 15's form)";
+    kind.samplesName = "fluid particles";
     kind.checkTimes = [](const std::vector<TimeDirectory>&) {};
     // (height, pressure) of the fluid particles in the window, by height (the profile plot draws the line).
     kind.samples = [caseDir, s, up](const TimeDirectory& t) {
@@ -67,5 +87,10 @@ SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorS
     };
     return kind;
 }
+
+const SolutionTable::Add addHydrostatic("hydrostatic", {"", readHydrostaticCoeffs, describeHydrostatic, hydrostaticSolution},
+                                        {"level", "window", "startTime"});
+
+} // namespace
 
 } // namespace sph

@@ -5,10 +5,31 @@
 #include "core/FatalError.H"
 #include "core/Text.H"
 #include "dictionary/Dictionary.H"
+#include "post/SurfaceError.H"
 
 namespace fs = std::filesystem;
 
 namespace sph {
+
+ReferenceProfile::ReferenceProfile(const std::vector<ElevationSample>& samples, double binWidth) {
+    std::vector<SurfacePoint> points(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        points[i].x[0] = samples[i].x;
+        points[i].x[1] = samples[i].eta;
+    }
+    bins_ = elevationProfile(points, 0.0, binWidth);
+}
+
+bool ReferenceProfile::covers(double x) const { return !bins_.empty() && x >= bins_.front().x && x <= bins_.back().x; }
+
+double ReferenceProfile::elevation(double x) const {
+    const auto after = std::lower_bound(bins_.begin(), bins_.end(), x,
+                                        [](const ElevationPoint& b, double value) { return b.x < value; });
+    if (after->x == x) return after->height;  // on a centre (the first included): exactly its height
+    const ElevationPoint& left = *(after - 1);
+    const ElevationPoint& right = *after;
+    return left.height + (right.height - left.height) * (x - left.x) / (right.x - left.x);
+}
 
 namespace {
 
@@ -17,6 +38,39 @@ std::string resolvedFolder(const std::string& given, const std::string& caseDir)
     std::string folder = path.lexically_normal().string();
     while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
     return folder;
+}
+
+// referenceRunCoeffs.case: the reference folder (relative to caseDir unless absolute), which must be a
+// case of this one's dimension; sets s.reference and, for crestWindow, s.wave (the reference's
+// still-water depth and gravity, amplitude and crest fitted).
+void readReferenceCase(const Dictionary& c, const std::string& caseDir, int dimension, SurfaceErrorSettings& s) {
+    const std::string given = c.word("case");
+    const std::string folder = resolvedFolder(given, caseDir);
+    if (!fs::is_directory(folder)) c.fail("case", "the reference case folder '" + folder + "' does not exist");
+    PhysicsParameters p;
+    try {
+        p = readPhysics(folder);
+    } catch (const FatalError& e) {
+        c.fail("case", "cannot read the reference case '" + folder + "': " + e.what());
+    }
+    if (p.dimension != dimension)
+        c.fail("case", "the reference case '" + folder + "' is " + std::to_string(p.dimension) +
+                           "D (its constant/particleProperties), this case " + std::to_string(dimension) + "D");
+    s.reference = {folder, given, p.dp, p.stillWaterLevel, c.lineOf("case")};
+    s.wave.depth = p.stillWaterDepth;
+    s.wave.gravity = p.gravityMagnitude();
+}
+
+void readReferenceRunCoeffs(const Dictionary&, const Dictionary& c, const std::string& caseDir, SurfaceErrorSettings& s) {
+    s.stillWaterLevel = s.physics.stillWaterLevel;
+    readReferenceCase(c, caseDir, s.physics.dimension, s);
+    readSurfaceSampling(c, s);
+}
+
+std::string describeReferenceRun(const SurfaceErrorSettings& s) {
+    std::string line = " (case " + s.reference.name + "), samples: " + s.surface + " in " + windowDescription(s);
+    if (s.crestWindow > 0) line += crestWindowDescription(s) + " (of a solitary wave fitted to the reference)";
+    return line;
 }
 
 // The reference's samples at one time; `s` holds the reference's still-water level (referenceRunSolution).
@@ -53,47 +107,7 @@ TimeComparison compareWithReference(const SurfaceErrorSettings& s, const TimeDir
     return c;
 }
 
-} // namespace
-
-void readReferenceCase(const Dictionary& c, const std::string& caseDir, int dimension, SurfaceErrorSettings& s) {
-    const std::string given = c.word("case");
-    const std::string folder = resolvedFolder(given, caseDir);
-    if (!fs::is_directory(folder)) c.fail("case", "the reference case folder '" + folder + "' does not exist");
-    PhysicsParameters p;
-    try {
-        p = readPhysics(folder);
-    } catch (const FatalError& e) {
-        c.fail("case", "cannot read the reference case '" + folder + "': " + e.what());
-    }
-    if (p.dimension != dimension)
-        c.fail("case", "the reference case '" + folder + "' is " + std::to_string(p.dimension) +
-                           "D (its constant/particleProperties), this case " + std::to_string(dimension) + "D");
-    s.reference = {folder, given, p.dp, p.stillWaterLevel, c.lineOf("case")};
-    s.wave.depth = p.stillWaterDepth;
-    s.wave.gravity = p.gravityMagnitude();
-}
-
-ReferenceProfile::ReferenceProfile(const std::vector<ElevationSample>& samples, double binWidth) {
-    std::vector<SurfacePoint> points(samples.size());
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        points[i].x[0] = samples[i].x;
-        points[i].x[1] = samples[i].eta;
-    }
-    bins_ = elevationProfile(points, 0.0, binWidth);
-}
-
-bool ReferenceProfile::covers(double x) const { return !bins_.empty() && x >= bins_.front().x && x <= bins_.back().x; }
-
-double ReferenceProfile::elevation(double x) const {
-    const auto after = std::lower_bound(bins_.begin(), bins_.end(), x,
-                                        [](const ElevationPoint& b, double value) { return b.x < value; });
-    if (after->x == x) return after->height;  // on a centre (the first included): exactly its height
-    const ElevationPoint& left = *(after - 1);
-    const ElevationPoint& right = *after;
-    return left.height + (right.height - left.height) * (x - left.x) / (right.x - left.x);
-}
-
-SolutionKind referenceRunSolution(const SurfaceErrorSettings& s) {
+SolutionKind referenceRunSolution(const std::string&, const SurfaceErrorSettings& s) {
     // The reference is sampled as this run is, from its own still water.
     SurfaceErrorSettings referenceSampling = s;
     referenceSampling.stillWaterLevel = s.reference.stillWaterLevel;
@@ -115,5 +129,13 @@ SolutionKind referenceRunSolution(const SurfaceErrorSettings& s) {
     };
     return kind;
 }
+
+const SolutionTable::Add addReferenceRun(
+    "referenceRun",
+    {"referenceRun compares the elevation profiles of 2D runs", readReferenceRunCoeffs, describeReferenceRun,
+     referenceRunSolution},
+    {"case", "window", "crestWindow", "startTime", "surface"});
+
+} // namespace
 
 } // namespace sph

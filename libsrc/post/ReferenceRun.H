@@ -1,21 +1,23 @@
-// sphError's solution referenceRun (described in SurfaceError.H): the free surface of this run against
-// that of a reference run of the same case, a finer one, at the same times. Eq. 13 measures how far a
-// run is from the solitary wave; this measures whether the runs converge as the particles get finer,
-// also while the generated wave is not yet a sech^2.
+// sphError's solution referenceRun (2D only): the free surface of this run against that of a reference run
+// of the same case, a finer one, at the same times. Eq. 13 measures how far a run is from the solitary
+// wave; this measures whether the runs converge as the particles get finer, also while the generated wave
+// is not yet a sech^2. In referenceRunCoeffs:
+//     case         the reference case folder (a relative path is relative to this case folder); it
+//                  must hold sphSurface output at every compared time
+//     window, startTime, surface   the sampling keywords (SurfaceError.H), for both runs (no heightOffset:
+//                  an offset common to both runs would only shift the reference's elevations)
+//     crestWindow  optional, as in solitaryWaveCoeffs, with x_c and k of a solitary wave fitted to the
+//                  REFERENCE's samples (the same body of the wave for every run compared with it)
+// y_i is the reference's elevation at this run's sample x_i: the reference's samples (same surface,
+// same window) binned by the reference's dp, the highest per bin, linear between the bin centres;
+// samples outside the first and last centre are dropped. Each run's elevations are measured from its
+// own still-water level (constant/particleProperties). error.csv's column: reference_case.
 #pragma once
-#include <string>
 #include <vector>
-#include "post/SurfaceError.H"
+#include "post/SolitaryWave.H"
 #include "post/SurfaceOutput.H"
 
 namespace sph {
-
-class Dictionary;
-
-// referenceRunCoeffs.case: the reference folder (relative to caseDir unless absolute), which must be a
-// case of this one's dimension; sets s.reference and, for crestWindow, s.wave (the reference's
-// still-water depth and gravity, amplitude and crest fitted).
-void readReferenceCase(const Dictionary& coeffs, const std::string& caseDir, int dimension, SurfaceErrorSettings& s);
 
 // The reference's elevation profile at one time: its samples binned by binWidth from x = 0 (as
 // sphSurface bins), the highest sample per bin, linear between the bin centres.
@@ -27,8 +29,5 @@ public:
 private:
     std::vector<ElevationPoint> bins_;
 };
-
-// The solution kind referenceRun for compareSurface.
-SolutionKind referenceRunSolution(const SurfaceErrorSettings& s);
 
 } // namespace sph

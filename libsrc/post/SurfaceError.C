@@ -1,7 +1,6 @@
 #include "post/SurfaceError.H"
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <ostream>
 #include <sstream>
@@ -9,9 +8,7 @@
 #include "core/FatalError.H"
 #include "core/Text.H"
 #include "dictionary/Dictionary.H"
-#include "post/HydrostaticPressure.H"
 #include "post/Plot.H"
-#include "post/ReferenceRun.H"
 #include "post/SurfaceOutput.H"
 
 namespace fs = std::filesystem;
@@ -31,134 +28,6 @@ double relativeError(const std::vector<double>& analytic, const std::vector<doub
     return 100 * difference / reference;
 }
 
-namespace {
-
-double tokenNumber(const Token& t) { return std::strtod(t.text.c_str(), nullptr); }
-
-bool sameTime(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
-
-// amplitude fit | a
-void readAmplitude(const Dictionary& d, SolitaryWaveModel& m) {
-    const std::vector<Token>& v = d.tokens("amplitude");
-    if (v.size() == 1 && v[0].kind == Token::Word && v[0].text == "fit") return;
-    m.fitAmplitude = false;
-    m.amplitude = d.positiveScalar("amplitude");  // a clear message for anything but a positive number
-}
-
-// crest fit | x0 | ((t x_c) ...)
-void readCrest(const Dictionary& d, SolitaryWaveModel& m) {
-    const std::vector<Token>& v = d.tokens("crest");
-    const std::string expected = "expected fit, a number x0 (crest at x0 + c t) or a table ((t x_c) ...)";
-    if (v.size() != 1) d.fail("crest", expected);
-    if (v[0].kind == Token::Word && v[0].text == "fit") return;
-    if (v[0].kind == Token::Number) {
-        m.crest = SolitaryWaveModel::Crest::moving;
-        m.crestOrigin = tokenNumber(v[0]);
-        return;
-    }
-    if (v[0].kind != Token::List || v[0].items.empty()) d.fail("crest", expected);
-    m.crest = SolitaryWaveModel::Crest::table;
-    for (const Token& row : v[0].items) {
-        if (row.kind != Token::List || row.items.size() != 2 || row.items[0].kind != Token::Number ||
-            row.items[1].kind != Token::Number)
-            d.fail("crest", expected + "; each table entry is (time crest)");
-        const double t = tokenNumber(row.items[0]);
-        if (!m.crestTable.empty() && !(t > m.crestTable.back().first))
-            d.fail("crest", "the table's times must increase");
-        m.crestTable.push_back({t, tokenNumber(row.items[1])});
-    }
-}
-
-const char* source(bool fitted) { return fitted ? "fitted" : "given"; }
-
-// The keywords the free-surface solutions' coefficients share: which samples, where, from when.
-void readSampling(const Dictionary& c, SurfaceErrorSettings& s) {
-    readWindowAndStartTime(c, s);
-    s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
-    s.surface = c.word("surface", {"particles", "elevation"});
-}
-
-void readSolitaryWaveCoeffs(const Dictionary& dict, const Dictionary& c, const PhysicsParameters& p,
-                            SurfaceErrorSettings& s) {
-    c.checkKeys({"depth", "amplitude", "crest", "window", "crestWindow", "startTime", "surface", "heightOffset", "theory"});
-    s.wave.theory = c.word("theory", {"firstOrder", "thirdOrder"}, "firstOrder") == "thirdOrder"
-                        ? SolitaryWaveTheory::thirdOrder
-                        : SolitaryWaveTheory::firstOrder;
-    // depth case: the still water the simulation holds (constant/particleProperties: the lattice fills
-    // whole rows of dp, so it differs from the dictionary's depth by up to dp/2); a number: that depth
-    // over a bottom at height 0.
-    const std::vector<Token>& depth = c.tokens("depth");
-    if (depth.size() == 1 && depth[0].kind == Token::Word && depth[0].text == "case") {
-        s.wave.depth = p.stillWaterDepth;
-        s.stillWaterLevel = p.stillWaterLevel;
-    } else {
-        s.wave.depth = c.positiveScalar("depth");
-        s.stillWaterLevel = s.wave.depth;
-    }
-    s.wave.gravity = p.gravityMagnitude();
-    if (!(s.wave.gravity > 0)) dict.fail("solution", "a solitary wave needs gravity (constant/fluidProperties)");
-    readAmplitude(c, s.wave);
-    readCrest(c, s.wave);
-    s.crestLine = c.lineOf("crest");
-    readSampling(c, s);
-    // A number [m], or halfSpacing: dp/2, from the surface particles' centres to the edge of their
-    // lattice cells (the free surface of the initial lattice).
-    const std::vector<Token>& offset = c.tokens("heightOffset");
-    if (offset.size() == 1 && offset[0].kind == Token::Word && offset[0].text == "halfSpacing")
-        s.heightOffset = 0.5 * p.dp;
-    else
-        s.heightOffset = c.scalar("heightOffset");
-}
-
-void readReferenceRunCoeffs(const Dictionary& c, const std::string& caseDir, const PhysicsParameters& p,
-                            SurfaceErrorSettings& s) {
-    c.checkKeys({"case", "window", "crestWindow", "startTime", "surface"});
-    s.stillWaterLevel = p.stillWaterLevel;
-    readReferenceCase(c, caseDir, p.dimension, s);
-    readSampling(c, s);
-}
-
-SolutionKind solitaryWaveSolution(const SurfaceErrorSettings& s) {
-    SolutionKind kind;
-    // sech2_width_over_eq13: the width 1/kappa of the sech^2 that reaches the floor over Eq. 13's width for that
-    // sech^2's amplitude (above 1: the wave is wider than a solitary wave of its height).
-    kind.columns = {"amplitude", "crest", "amplitude_source", "crest_source", "sech2_width_over_eq13"};
-    kind.shapeFloor = true;
-    kind.profileColumn = "analytic_elevation";
-    kind.curveTitle = std::string("analytic (") + theoryDescription(s.wave.theory) + ")";
-    const SolitaryWaveModel model = s.wave;
-    kind.checkTimes = [model, dictPath = s.dictPath, crestLine = s.crestLine](const std::vector<TimeDirectory>& times) {
-        if (model.crest != SolitaryWaveModel::Crest::table) return;
-        const double first = model.crestTable.front().first, last = model.crestTable.back().first;
-        for (const TimeDirectory& t : times)
-            if ((t.value < first && !sameTime(t.value, first)) || (t.value > last && !sameTime(t.value, last)))
-                throw FatalError(where(dictPath, crestLine) + "keyword 'crest': the table covers times " + number(first) +
-                                 " .. " + number(last) + ", not the compared time " + t.name);
-    };
-    kind.compare = [model, crestWindow = s.crestWindow](const TimeDirectory& t, std::vector<ElevationSample> samples) {
-        const SolitaryWave wave = fitSolitaryWave(model, t.value, samples);
-        if (crestWindow > 0) keepNearCrest(samples, wave, crestWindow, t);
-        TimeComparison c;
-        for (const ElevationSample& e : samples) c.solution.push_back(wave.elevation(e.x));
-        const ShapeFloor floor = sech2ShapeFloor(wave, samples);
-        c.shapeFloor = floor.percent;
-        c.samples = std::move(samples);
-        const char* amplitudeSource = source(model.fitAmplitude);
-        const char* crestSource = source(model.crest == SolitaryWaveModel::Crest::fit);
-        SolitaryWave sameHeight = wave;
-        sameHeight.amplitude = floor.amplitude;
-        const double widthRatio = sameHeight.inverseLength() / floor.inverseLength;
-        c.columns = {number(wave.amplitude), number(wave.crest), amplitudeSource, crestSource, number(widthRatio, 4)};
-        c.description = "a = " + number(wave.amplitude) + " m " + amplitudeSource + ", x_c = " + number(wave.crest) +
-                        " m " + crestSource + ", any sech^2 >= " + number(c.shapeFloor, 3) + " % (width " +
-                        number(widthRatio, 3) + " x Eq. 13's)";
-        return c;
-    };
-    return kind;
-}
-
-} // namespace
-
 void readWindowAndStartTime(const Dictionary& c, SurfaceErrorSettings& s) {
     const std::vector<double> window = c.vector("window", 2);
     if (!(window[1] > window[0])) c.fail("window", "expected (xMin xMax) with xMin < xMax");
@@ -167,48 +36,56 @@ void readWindowAndStartTime(const Dictionary& c, SurfaceErrorSettings& s) {
     s.startTime = c.scalar("startTime");
 }
 
+void readSurfaceSampling(const Dictionary& c, SurfaceErrorSettings& s) {
+    readWindowAndStartTime(c, s);
+    s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
+    s.surface = c.word("surface", {"particles", "elevation"});
+}
+
+bool sameTime(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
+
+namespace {
+
+// The registered type of a solution readSurfaceErrorSettings accepted.
+const SolutionType& typeOf(const SurfaceErrorSettings& s) {
+    const SolutionTable::Entry* entry = SolutionTable::find(s.solution);
+    if (!entry) throw FatalError("sphError: no solution kind is named '" + s.solution + "'");
+    return entry->make;
+}
+
+} // namespace
+
 SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     SurfaceErrorSettings s;
     s.dictPath = caseDir + "/system/sphErrorDict";
     const Dictionary dict = Dictionary::readFile(s.dictPath);
-    dict.checkKeys({"solution", "plotTimes", "writePlots", "solitaryWaveCoeffs", "referenceRunCoeffs", "hydrostaticCoeffs"});
-    s.solution = dict.word("solution", {"solitaryWave", "referenceRun", "hydrostatic"});
+    std::vector<std::string> keys = {"solution", "plotTimes", "writePlots"};
+    for (const std::string& name : SolutionTable::names()) keys.push_back(name + "Coeffs");
+    dict.checkKeys(keys);
+    const SolutionTable::Entry& solution = SolutionTable::select(dict, "solution");
+    s.solution = dict.word("solution");
     s.physics = readPhysics(caseDir);
-    const PhysicsParameters& p = s.physics;
-    if (p.dimension != 2 && s.solution != "hydrostatic")
-        dict.fail("solution", (s.solution == "solitaryWave" ? "solitaryWave is a 2D solution (seed Eq. 13)"
-                                                            : "referenceRun compares the elevation profiles of 2D runs") +
-                                  std::string(", but this case is ") + std::to_string(p.dimension) +
+    const int dimension = s.physics.dimension;
+    if (dimension != 2 && !solution.make.only2D.empty())
+        dict.fail("solution", solution.make.only2D + ", but this case is " + std::to_string(dimension) +
                                   "D (constant/particleProperties)");
     s.writePlots = dict.boolean("writePlots", true);
     s.plotTimes = dict.scalarList("plotTimes");
     s.plotTimesLine = dict.lineOf("plotTimes");
     const Dictionary& coeffs = dict.subDict(s.solution + "Coeffs");
-    if (s.solution == "solitaryWave") readSolitaryWaveCoeffs(dict, coeffs, p, s);
-    else if (s.solution == "hydrostatic") readHydrostaticCoeffs(dict, coeffs, p, s);
-    else readReferenceRunCoeffs(coeffs, caseDir, p, s);
+    coeffs.checkKeys(solution.keys);
+    solution.make.readCoeffs(dict, coeffs, caseDir, s);
     return s;
 }
 
-std::string describe(const SurfaceErrorSettings& s) {
-    std::string line = "solution " + s.solution;
-    if (s.solution == "hydrostatic")
-        return line + ", level " + (s.fitLevel ? std::string("fitted") : number(s.stillWaterLevel) + " m") +
-               ", the fluid particles' pressure in x = [" +
-               number(s.window[0]) + ", " + number(s.window[1]) + "]";
-    if (s.solution == "referenceRun")
-        line += " (case " + s.reference.name + ")";
-    else
-        line += std::string(", theory ") + theoryName(s.wave.theory) + " (" + theoryDescription(s.wave.theory) +
-                "), amplitude " + source(s.wave.fitAmplitude) + ", crest " +
-                source(s.wave.crest == SolitaryWaveModel::Crest::fit);
-    line += ", samples: " + s.surface;
-    if (s.solution == "solitaryWave") line += " + " + number(s.heightOffset) + " m";
-    line += " in x = [" + number(s.window[0]) + ", " + number(s.window[1]) + "]";
-    if (s.crestWindow > 0)
-        line += ", error within " + number(s.crestWindow) + "/k of the crest" +
-                (s.solution == "referenceRun" ? " (of a solitary wave fitted to the reference)" : "");
-    return line;
+std::string describe(const SurfaceErrorSettings& s) { return "solution " + s.solution + typeOf(s).describe(s); }
+
+std::string windowDescription(const SurfaceErrorSettings& s) {
+    return "x = [" + number(s.window[0]) + ", " + number(s.window[1]) + "]";
+}
+
+std::string crestWindowDescription(const SurfaceErrorSettings& s) {
+    return ", error within " + number(s.crestWindow) + "/k of the crest";
 }
 
 std::vector<ElevationSample> surfaceSamples(const std::string& caseDir, const TimeDirectory& time,
@@ -238,9 +115,7 @@ void keepNearCrest(std::vector<ElevationSample>& samples, const SolitaryWave& wa
 
 SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector<TimeDirectory>& selected,
                                    const SurfaceErrorSettings& s, std::ostream& log) {
-    const SolutionKind kind = s.solution == "referenceRun"  ? referenceRunSolution(s)
-                              : s.solution == "hydrostatic" ? hydrostaticSolution(caseDir, s)
-                                                            : solitaryWaveSolution(s);
+    const SolutionKind kind = typeOf(s).comparison(caseDir, s);
     std::vector<TimeDirectory> times;
     for (const TimeDirectory& t : selected)
         if (t.value >= s.startTime || sameTime(t.value, s.startTime)) times.push_back(t);
@@ -279,7 +154,7 @@ SurfaceErrorSummary compareSurface(const std::string& caseDir, const std::vector
     for (const TimeDirectory& t : times) {
         std::vector<ElevationSample> samples = kind.samples ? kind.samples(t) : surfaceSamples(caseDir, t, s);
         if (samples.empty())
-            throw FatalError("time " + t.name + ": no " + (kind.samples ? "fluid particles" : "surface samples") +
+            throw FatalError("time " + t.name + ": no " + kind.samplesName +
                              " in the window (" + number(s.window[0]) + " " + number(s.window[1]) + ") of " + s.dictPath);
         const TimeComparison c = kind.compare(t, std::move(samples));
         std::vector<double> detected;

@@ -4,39 +4,22 @@
 // y_i the solution's and y'_i the detected height at sample i. Heights are ELEVATIONS above still water
 // (eta = y - d), as the seed's Figure 10 compares them.
 //
-// solution solitaryWave (2D only): the solitary wave of solitaryWaveCoeffs.theory (SolitaryWave.H): firstOrder
-// (seed Eq. 13, the default) or thirdOrder (Grimshaw 1971 / Fenton 1972), for the profile, the fit and the
-// speed of a moving crest. The samples at each time are, by solitaryWaveCoeffs.surface,
-//     particles   the free-surface particles of surface.csv whose normal points up (n_y > 0): the upper
-//                 surface; particles facing down (the underside of a cavity, fluid lifted off the
-//                 bottom) are not the elevation
-//     elevation   the bins of elevation.csv (highest surface particle per bin)
-// inside window (xMin xMax), eta = y + heightOffset - depth (heightOffset lets the surface sit e.g.
-// dp/2 above the particle centres; 0 compares the centres). Times before startTime are skipped.
+// `solution <name>` picks a kind of solution from SolutionTable, its coefficients in the sub-dictionary
+// <name>Coeffs. Each kind registers itself from its own file (grep SolutionTable::Add), which documents its
+// coefficients and its error.csv columns; this file is the driver they share.
 //
-// solution referenceRun (2D only): another run of the same case, a finer one, at the same times: the
-// convergence of the profiles, where Eq. 13 does not hold yet (the wave is still forming). In
-// referenceRunCoeffs:
-//     case         the reference case folder (a relative path is relative to this case folder); it
-//                  must hold sphSurface output at every compared time
-//     window, startTime, surface   as in solitaryWaveCoeffs, for both runs (no heightOffset: an offset
-//                  common to both runs would only shift the reference's elevations)
-//     crestWindow  optional, as in solitaryWaveCoeffs, with x_c and k of a solitary wave fitted to the
-//                  REFERENCE's samples (the same body of the wave for every run compared with it)
-// y_i is the reference's elevation at this run's sample x_i: the reference's samples (same surface,
-// same window) binned by the reference's dp, the highest per bin, linear between the bin centres;
-// samples outside the first and last centre are dropped. Each run's elevations are measured from its
-// own still-water level (constant/particleProperties), as depth case does.
+// The free-surface kinds sample, at each time, by the keywords of their coefficients (readSurfaceSampling)
+//     surface      particles: the free-surface particles of surface.csv whose normal points up (n_y > 0):
+//                  the upper surface; particles facing down (the underside of a cavity, fluid lifted off
+//                  the bottom) are not the elevation
+//                  elevation: the bins of elevation.csv (highest surface particle per bin)
+//     window       (xMin xMax): the samples compared, by x
+//     startTime    times before it are skipped
+//     crestWindow  optional n: Eq. 15 only within n / k of the crest of a fitted solitary wave
 //
-// solution hydrostatic (2D and 3D): the fluid particles' pressure against still water's
-// (post/HydrostaticPressure.H), for a tank that should be at rest.
-//
-// Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, then the solution's
-// columns: a, x_c and how each was obtained, the width of the sech^2 of least error over Eq. 13's for its
-// amplitude (Eq. 13's whatever the theory), and sech2_floor_percent (sech2ShapeFloor: the least error any sech^2 reaches on the same
-// samples), or the reference case, or the hydrostatic level), profile_<time>.csv (x or height, detected,
-// solution) for plotTimes, and with writePlots on (the default) error.png, profile_<time>.png and the
-// gnuplot script plots.gp.
+// Writes <case>/postProcessing/sphError/: error.csv (time, error %, samples, then the kind's columns),
+// profile_<time>.csv (x or height, detected, solution) for plotTimes, and with writePlots on (the
+// default) error.png, profile_<time>.png and the gnuplot script plots.gp.
 #pragma once
 #include <array>
 #include <cmath>
@@ -44,6 +27,7 @@
 #include <string>
 #include <vector>
 #include "caseio/TimeDirectories.H"
+#include "core/RunTimeSelection.H"
 #include "post/SolitaryWave.H"
 #include "solver/Parameters.H"
 
@@ -67,7 +51,7 @@ struct ReferenceCase {
 struct SurfaceErrorSettings {
     std::string dictPath;
     PhysicsParameters physics;            // the case's (constant/), read once with the dictionary
-    std::string solution;                 // solitaryWave | referenceRun | hydrostatic
+    std::string solution;                 // its name in SolutionTable
     // solitaryWave: the solution; referenceRun: the wave fitted to the reference for crestWindow.
     SolitaryWaveModel wave;
     ReferenceCase reference;              // referenceRun only
@@ -90,9 +74,16 @@ struct SurfaceErrorSettings {
 SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir);
 // The keywords window (xMin xMax) and startTime of a solution's coefficients.
 void readWindowAndStartTime(const Dictionary& coeffs, SurfaceErrorSettings& s);
-// One line for the log: the solution and how it is sampled (the theory and the fitted or given amplitude and
-// crest for solitaryWave, the reference case for referenceRun).
+// The keywords the free-surface kinds share: window, startTime, crestWindow and surface.
+void readSurfaceSampling(const Dictionary& coeffs, SurfaceErrorSettings& s);
+// One line for the log: the solution and how it is sampled.
 std::string describe(const SurfaceErrorSettings& settings);
+// Parts of the kinds' log lines: "x = [xMin, xMax]", and ", error within n/k of the crest" for crestWindow n.
+std::string windowDescription(const SurfaceErrorSettings& settings);
+std::string crestWindowDescription(const SurfaceErrorSettings& settings);
+
+// A time directory's value against a time a dictionary gives (equal to round-off).
+bool sameTime(double a, double b);
 
 struct SurfaceErrorRow {
     double time = 0, error = 0;
@@ -136,6 +127,7 @@ struct SolutionKind {
     std::string detectedTitle = "detected free surface";          // the samples in the profile plots
     std::string sampleAxis = "x [m]", valueAxis = "elevation above still water [m]";
     std::string errorTitle = "Relative error of the free surface (seed Eq. 15)";
+    std::string samplesName = "surface samples";                   // for the error of an empty window
     // This run's samples at one time; unset: surfaceSamples (sphSurface's output).
     std::function<std::vector<ElevationSample>(const TimeDirectory&)> samples;
     // Whether compare() sets TimeComparison::shapeFloor: then error.csv ends with sech2_floor_percent,
@@ -146,6 +138,24 @@ struct SolutionKind {
     // One time: this run's samples in the window (never empty) against the solution.
     std::function<TimeComparison(const TimeDirectory&, std::vector<ElevationSample>)> compare;
 };
+
+// What a kind of solution does with system/sphErrorDict, registered in its own file with the keywords of
+// its <name>Coeffs (checked before readCoeffs), e.g.
+//     static const SolutionTable::Add addHydrostatic("hydrostatic", {"", readHydrostaticCoeffs,
+//                                                    describeHydrostatic, hydrostaticSolution}, {"level", ...});
+struct SolutionType {
+    // Why the kind compares 2D cases only, the start of the message for a 3D case; empty: 2D and 3D.
+    std::string only2D;
+    // Reads <name>Coeffs into `s` (s.physics is read); `dict` is sphErrorDict, for messages that belong to
+    // its keyword solution.
+    void (*readCoeffs)(const Dictionary& dict, const Dictionary& coeffs, const std::string& caseDir,
+                       SurfaceErrorSettings& s);
+    // The log line after "solution <name>": what the run is compared with, and how it is sampled.
+    std::string (*describe)(const SurfaceErrorSettings& s);
+    // The kind's part of the comparison loop.
+    SolutionKind (*comparison)(const std::string& caseDir, const SurfaceErrorSettings& s);
+};
+using SolutionTable = SelectionTable<SolutionType>;
 
 // Compares every selected time at or after startTime (none left is an error), writes the files, and
 // prints one line per time to `log`.

@@ -322,7 +322,7 @@ TEST(SolitaryWave, SphErrorRejectsBadInput) {
     SyntheticSurface s;
     const std::string dict = s.c + "/system/sphErrorDict";
     writeFile(dict, errorDict("fit", "fit", "", "cnoidalWave"));
-    expectRejected(runApp("sphError", "-case " + s.c), {"sphErrorDict", "cnoidalWave", "expected solitaryWave"});
+    expectRejected(runApp("sphError", "-case " + s.c), {"sphErrorDict", "cnoidalWave", "expected", "solitaryWave"});
     writeFile(dict, errorDict("fit", "fit", "    celerity 2;\n"));
     expectRejected(runApp("sphError", "-case " + s.c), {"sphErrorDict:", "unknown keyword 'celerity'"});
     writeFile(dict, errorDict("fit", "fit", "    theory secondOrder;\n"));
