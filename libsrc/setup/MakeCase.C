@@ -96,8 +96,7 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
     readFluidProperties(caseDir, p);
     p.mass = p.rho0 * std::pow(p.dp, dim);
     const double g = p.gravityMagnitude();
-    double up[3] = {0, 0, 0};
-    for (int d = 0; d < 3; ++d) up[d] = g > 0 ? -p.gravity[d] / g : 0.0;
+    const std::array<double, 3> up = p.up();
     auto height = [&](const double* x) { return x[0] * up[0] + x[1] * up[1] + x[2] * up[2]; };
 
     // Bodies first: fluid inside them (or within dp/2 of their surface) is left out.
