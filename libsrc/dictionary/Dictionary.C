@@ -53,11 +53,57 @@ bool isNumber(const std::string& s) {
     return i == s.size();
 }
 
+// The length of the UTF-8 sequence that starts at s[i], or 0 where none does (RFC 3629: no overlong
+// forms, no surrogates, nothing above U+10FFFF).
+size_t utf8Length(const std::string& s, size_t i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) return 1;
+    const size_t size = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 0;
+    if (size == 0 || i + size > s.size()) return 0;
+    unsigned long code = c & (0x7F >> size);
+    for (size_t k = 1; k < size; ++k) {
+        const unsigned char next = static_cast<unsigned char>(s[i + k]);
+        if ((next & 0xC0) != 0x80) return 0;
+        code = code << 6 | (next & 0x3F);
+    }
+    static const unsigned long smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[size] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+    return size;
+}
+
+std::string hexByte(char c) {
+    static const char digits[] = "0123456789ABCDEF";
+    const unsigned char b = static_cast<unsigned char>(c);
+    return std::string("0x") + digits[b >> 4] + digits[b & 15];
+}
+
+// A dictionary is UTF-8 text: a byte that is not (a file in another encoding, or not text at all) or a
+// control character other than white space is an error at its line, comments included, so no message
+// ever quotes bytes a terminal cannot show and no NUL cuts a message short.
+void checkText(const std::string& s, const std::string& file) {
+    int line = 1;
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == 0)
+            throw FatalError(where(file, line) + "NUL byte (0x00) in the text: is this a binary file?");
+        if ((c < 0x20 && !isSpace(s[i])) || c == 0x7F)
+            throw FatalError(where(file, line) + "control character " + hexByte(s[i]) + " in the text");
+        const size_t size = utf8Length(s, i);
+        if (size == 0)
+            throw FatalError(where(file, line) + "byte " + hexByte(s[i]) +
+                             " is not UTF-8 text: save the file as UTF-8 (or ASCII)");
+        if (c == '\n') ++line;
+        i += size;
+    }
+}
+
 std::vector<Lexeme> tokenize(const std::string& s, const std::string& file) {
+    checkText(s, file);
     constexpr std::string_view punctuation = "{}();";
     std::vector<Lexeme> out;
     int line = 1;
-    size_t i = 0;
+    // A UTF-8 byte order mark, as some editors write at the start of a file, is not part of the text.
+    size_t i = s.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
     while (i < s.size()) {
         const char c = s[i];
         if (c == '\n') {

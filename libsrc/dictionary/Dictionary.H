@@ -1,7 +1,8 @@
 // OpenFOAM-syntax dictionaries: a FoamFile header, `key value;` entries, sub-dictionaries in braces,
-// lists in parentheses, // and /* */ comments. Every accessor that fails throws FatalError naming the
-// file, the line and the keyword; an unknown keyword is rejected with the list of valid ones, so a typo
-// is never silently ignored.
+// lists in parentheses, // and /* */ comments, in UTF-8 text. Every accessor that fails throws FatalError
+// naming the file, the line and the keyword; an unknown keyword is rejected with the list of valid ones,
+// so a typo is never silently ignored. The parser itself rejects bytes that are not UTF-8 text and
+// control characters.
 #pragma once
 #include <map>
 #include <memory>

@@ -346,3 +346,22 @@ TEST(Dictionary, EmptyTextIsAnEmptyDictionary) {
     EXPECT_FALSE(d.found("a"));
     EXPECT_NO_THROW(d.checkKeys({}));
 }
+
+TEST(Dictionary, TextMustBeUtf8WithoutControlCharacters) {
+    // Each is an error at its line, comments included: a message never quotes bytes a terminal cannot
+    // show, and no NUL cuts it short.
+    const std::string nul = parseError(std::string("a 1;\nb x\0y;\n", 12));
+    EXPECT_EQ(nul, "system/controlDict:2: NUL byte (0x00) in the text: is this a binary file?");
+    const std::string latin1 = parseError("a 1;\n// 20 \xB0""C\nb 2;\n");
+    EXPECT_EQ(latin1, "system/controlDict:2: byte 0xB0 is not UTF-8 text: save the file as UTF-8 (or ASCII)");
+    expectError(parseError("a\x01 1;\n"), 1);
+    expectError(parseError("a 1;\n\nb \xC0\xAF;\n"), 3);       // an overlong '/'
+    expectError(parseError("b \xED\xA0\x80;\n"), 1);           // a surrogate
+    expectError(parseError("b \xF4\x90\x80\x80;\n"), 1);       // above U+10FFFF
+    expectError(parseError("b \xE2\x82;\n"), 1);               // a sequence cut short
+    // UTF-8 itself is text, and a byte order mark at the start is skipped.
+    const Dictionary d = parse("\xEF\xBB\xBF" "a 1; // 20 \xC2\xB0""C\nname \"\xCE\xBB \xF0\x9F\x8C\x8A\";\n");
+    EXPECT_DOUBLE_EQ(d.scalar("a"), 1.0);
+    EXPECT_EQ(d.word("name"), "\xCE\xBB \xF0\x9F\x8C\x8A");
+    EXPECT_EQ(d.lineOf("name"), 2);
+}
