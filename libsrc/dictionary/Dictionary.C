@@ -53,6 +53,14 @@ bool isNumber(const std::string& s) {
     return i == s.size();
 }
 
+// Whether a decimal number is one a double holds: 1e400 would read as inf, and 1e-400 as 0 although its
+// digits say it is not.
+bool inDoubleRange(const std::string& number) {
+    const double v = std::strtod(number.c_str(), nullptr);
+    if (std::isinf(v)) return false;
+    return v != 0 || number.substr(0, number.find_first_of("eE")).find_first_of("123456789") == std::string::npos;
+}
+
 // The length of the UTF-8 sequence that starts at s[i], or 0 where none does (RFC 3629: no overlong
 // forms, no surrogates, nothing above U+10FFFF).
 size_t utf8Length(const std::string& s, size_t i) {
@@ -181,11 +189,8 @@ const Token& single(const Dictionary& d, const std::string& key, const std::stri
     return v[0];
 }
 
-double toDouble(const Dictionary& d, const std::string& key, const Token& t) {
-    const double v = std::strtod(t.text.c_str(), nullptr);
-    if (!std::isfinite(v)) d.fail(key, "number " + inQuotes(t.text) + " is out of range");
-    return v;
-}
+// The parser has checked that the number is in range.
+double toDouble(const Token& t) { return std::strtod(t.text.c_str(), nullptr); }
 
 // The numbers of a list value `( 1 2 3 )`; `what` describes the expected value for the message.
 std::vector<double> numbers(const Dictionary& d, const std::string& key, const std::string& what) {
@@ -193,7 +198,7 @@ std::vector<double> numbers(const Dictionary& d, const std::string& key, const s
     std::vector<double> out;
     for (const Token& t : list.items) {
         if (t.kind != Token::Number) d.fail(key, "expected " + what + ", got " + inQuotes(render(list)));
-        out.push_back(toDouble(d, key, t));
+        out.push_back(toDouble(t));
     }
     return out;
 }
@@ -279,7 +284,7 @@ private:
             // A brace inside a value almost always means the ';' of this entry was forgotten.
             case Lexeme::LBrace:
             case Lexeme::RBrace: error(key.line, name + ": missing ';' before " + inQuotes(t.text));
-            default: value.push_back(valueToken(t));
+            default: value.push_back(valueToken(name, t));
             }
         }
     }
@@ -298,12 +303,16 @@ private:
             case Lexeme::Semicolon:
             case Lexeme::LBrace:
             case Lexeme::RBrace: error(t.line, name + ": missing ')' before " + inQuotes(t.text));
-            default: list.items.push_back(valueToken(t));
+            default: list.items.push_back(valueToken(name, t));
             }
         }
     }
 
-    static Token valueToken(const Lexeme& t) {
+    // A number no double holds is an error where it is written, whichever reader would have read it.
+    Token valueToken(const std::string& name, const Lexeme& t) const {
+        if (t.kind == Lexeme::Number && !inDoubleRange(t.text))
+            error(t.line, name + ": number " + inQuotes(t.text) +
+                              " is out of range: a double holds 0 and magnitudes from 4.9e-324 to 1.8e308");
         Token out;
         out.kind = t.kind == Lexeme::Number   ? Token::Number
                    : t.kind == Lexeme::String ? Token::String
@@ -360,7 +369,7 @@ std::vector<std::string> Dictionary::keys() const {
 int Dictionary::lineOf(const std::string& key) const { return entry(key).line; }
 
 double Dictionary::scalar(const std::string& key) const {
-    return toDouble(*this, key, single(*this, key, "a number", {Token::Number}));
+    return toDouble(single(*this, key, "a number", {Token::Number}));
 }
 
 double Dictionary::scalar(const std::string& key, double fallback) const {

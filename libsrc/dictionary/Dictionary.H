@@ -1,8 +1,8 @@
 // OpenFOAM-syntax dictionaries: a FoamFile header, `key value;` entries, sub-dictionaries in braces,
 // lists in parentheses, // and /* */ comments, in UTF-8 text. Every accessor that fails throws FatalError
 // naming the file, the line and the keyword; an unknown keyword is rejected with the list of valid ones,
-// so a typo is never silently ignored. The parser itself rejects bytes that are not UTF-8 text and
-// control characters.
+// so a typo is never silently ignored. The parser itself rejects what no reader could take: bytes that
+// are not UTF-8 text, control characters and numbers beyond a double's range.
 #pragma once
 #include <map>
 #include <memory>

@@ -188,14 +188,13 @@ TEST(Dictionary, WrongTypeErrorsNameLineAndKeyword) {
 }
 
 TEST(Dictionary, NumbersAreDecimalOnly) {
-    const Dictionary d = parse("a inf; b 0x10; c 1e; d .5; e +2; f 1.; g 1e400;");
+    const Dictionary d = parse("a inf; b 0x10; c 1e; d .5; e +2; f 1.;");
     expectError(errorOf([&] { d.scalar("a"); }), 1, "a");
     expectError(errorOf([&] { d.scalar("b"); }), 1, "b");
     expectError(errorOf([&] { d.scalar("c"); }), 1, "c");
     EXPECT_DOUBLE_EQ(d.scalar("d"), 0.5);
     EXPECT_DOUBLE_EQ(d.scalar("e"), 2.0);
     EXPECT_DOUBLE_EQ(d.scalar("f"), 1.0);
-    expectError(errorOf([&] { d.scalar("g"); }), 1, "g");
 }
 
 TEST(Dictionary, MissingKeyword) {
@@ -345,6 +344,22 @@ TEST(Dictionary, EmptyTextIsAnEmptyDictionary) {
     EXPECT_TRUE(d.keys().empty());
     EXPECT_FALSE(d.found("a"));
     EXPECT_NO_THROW(d.checkKeys({}));
+}
+
+TEST(Dictionary, NumbersOutOfRangeAreRejectedWhereWritten) {
+    // strtod reads 1e400 as inf and 1e-400 as 0: both are errors at their line, whichever reader would
+    // have asked for them (some read the tokens themselves).
+    const std::string overflow = parseError("a 1;\nb 1e400;\n");
+    EXPECT_EQ(overflow, "system/controlDict:2: keyword 'b': number '1e400' is out of range: "
+                        "a double holds 0 and magnitudes from 4.9e-324 to 1.8e308");
+    expectError(parseError("a\n(1 -1e400);\n"), 2, "a");
+    expectError(parseError("s { t ((0 1) (1 1e-400)); }\n"), 1, "t");
+    const Dictionary d = parse("a 1e308; b -1.7e308; c 0e-400; d 4e-320; e 0.000e999;");
+    EXPECT_DOUBLE_EQ(d.scalar("a"), 1e308);
+    EXPECT_DOUBLE_EQ(d.scalar("b"), -1.7e308);
+    EXPECT_EQ(d.scalar("c"), 0.0);
+    EXPECT_GT(d.scalar("d"), 0.0);  // a subnormal double, but a double
+    EXPECT_EQ(d.scalar("e"), 0.0);
 }
 
 TEST(Dictionary, TextMustBeUtf8WithoutControlCharacters) {
