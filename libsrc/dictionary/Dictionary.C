@@ -338,7 +338,17 @@ Dictionary Dictionary::readFile(const std::string& path) {
 }
 
 Dictionary Dictionary::parse(const std::string& text, const std::string& fileName) {
-    return DictionaryParser(text, fileName).parseFile();
+    Dictionary d = DictionaryParser(text, fileName).parseFile();
+    // No reader asks for the header's entries, so they are checked here: OpenFOAM's keywords, one value
+    // each, and format ascii, the only one this parser reads.
+    if (d.found("FoamFile")) {
+        const Dictionary& header = d.subDict("FoamFile");
+        header.checkKeys({"version", "format", "arch", "note", "class", "location", "object"});
+        for (const std::string& key : header.keys())
+            single(header, key, "one word, number or string", {Token::Word, Token::Number, Token::String});
+        header.word("format", {"ascii"}, "ascii");
+    }
+    return d;
 }
 
 std::string Dictionary::scope() const {

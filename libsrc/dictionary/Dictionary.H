@@ -2,7 +2,8 @@
 // lists in parentheses, // and /* */ comments, in UTF-8 text. Every accessor that fails throws FatalError
 // naming the file, the line and the keyword; an unknown keyword is rejected with the list of valid ones,
 // so a typo is never silently ignored. The parser itself rejects what no reader could take: bytes that
-// are not UTF-8 text, control characters and numbers beyond a double's range.
+// are not UTF-8 text, control characters, numbers beyond a double's range, and a FoamFile header with
+// unknown keywords, more than one value to an entry or a format other than ascii.
 #pragma once
 #include <map>
 #include <memory>

@@ -380,3 +380,19 @@ TEST(Dictionary, TextMustBeUtf8WithoutControlCharacters) {
     EXPECT_EQ(d.word("name"), "\xCE\xBB \xF0\x9F\x8C\x8A");
     EXPECT_EQ(d.lineOf("name"), 2);
 }
+
+TEST(Dictionary, HeaderEntriesAreChecked) {
+    // Nothing reads FoamFile's entries, so the parser checks them: one value each, OpenFOAM's keywords,
+    // and format ascii.
+    const std::string header = "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+                               "    note \"a note\";\n    location \"system\";\n    object controlDict;\n}\n";
+    EXPECT_NO_THROW(parse(header + "a 1;\n"));
+    EXPECT_NO_THROW(parse("FoamFile { object controlDict; }\n"));
+    const std::string two = parseError("FoamFile\n{\n    format ascii startTime;\n}\n");
+    expectError(two, 3, "format");
+    EXPECT_TRUE(contains(two, "got 'ascii startTime'")) << two;
+    expectError(parseError("FoamFile\n{\n    format binary;\n}\n"), 3, "format");
+    expectError(parseError("FoamFile\n{\n    object (a b);\n}\n"), 3, "object");
+    expectError(parseError("FoamFile\n{\n    colour red;\n}\n"), 3, "colour");
+    expectError(parseError("\nFoamFile dictionary;\n"), 2, "FoamFile");
+}
