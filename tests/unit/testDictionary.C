@@ -346,6 +346,22 @@ TEST(Dictionary, EmptyTextIsAnEmptyDictionary) {
     EXPECT_NO_THROW(d.checkKeys({}));
 }
 
+TEST(Dictionary, SingleValueGettersRejectASecondValue) {
+    // Two words where one is expected (a slip of the fingers found by the fuzz test) is an error naming
+    // the line and the keyword and quoting both, whichever getter reads it.
+    const Dictionary d = parse("\napplication sphSoartFrom latestTime;\nx 1 2;\nb on off;\nv (1 2) (3 4);\nl (a) b;\n");
+    const std::string word = errorOf([&] { d.word("application"); });
+    EXPECT_EQ(word, "system/controlDict:2: keyword 'application': expected a word, got 'sphSoartFrom latestTime'");
+    expectError(errorOf([&] { d.word("application", {"sphSoartFrom"}); }), 2, "application");
+    expectError(errorOf([&] { d.scalar("x"); }), 3, "x");
+    expectError(errorOf([&] { d.positiveScalar("x"); }), 3, "x");
+    expectError(errorOf([&] { d.integer("x"); }), 3, "x");
+    expectError(errorOf([&] { d.boolean("b", false); }), 4, "b");
+    expectError(errorOf([&] { d.vector("v", 2); }), 5, "v");
+    expectError(errorOf([&] { d.scalarList("v"); }), 5, "v");
+    expectError(errorOf([&] { d.wordList("l"); }), 6, "l");
+}
+
 TEST(Dictionary, NumbersOutOfRangeAreRejectedWhereWritten) {
     // strtod reads 1e400 as inf and 1e-400 as 0: both are errors at their line, whichever reader would
     // have asked for them (some read the tokens themselves).
