@@ -6,7 +6,8 @@
 //   P(xi)  = (1 + cos(pi xi / db))/2 for |xi| < db (db = boundary particle spacing)
 // P sums to one over a row of boundary particles at spacing db, so a particle sliding along a wall feels
 // a constant force. The force is scaled by Monaghan & Kos's eps(z, u_perp) = eps(z) + eps(u_perp):
-//   eps(z) = 0.02 above the still-water level, |z|/h0 + 0.02 for -h0 < z < 0, 1 below -h0
+//   eps(z) = 0.02 above the still-water level, |z|/h0 + 0.02 for -h0 < z < 0, 1.02 below -h0 (Monaghan & Kos
+//            drop to 1 there; the code stays continuous: only a particle under the tank's floor is there)
 //            (z the height relative to the still-water level, h0 the still-water depth), so the wall
 //            pushes about as hard as the hydrostatic pressure it holds back;
 //   eps(u_perp) = min(1, 20 |u_perp| / c0) for a particle approaching the wall (u_perp < 0), else 0. In 3D the tangential offset is split along two tangent axes and P(xi1) P(xi2) is a

@@ -26,6 +26,7 @@ ControlSettings readControlDict(const std::string& caseDir) {
     dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl", "writeInterval",
                     "maxCFL", "maxDeltaT", "precision", "backend", "guards"});
     ControlSettings c;
+    if (dict.found("application")) dict.word("application");   // one word, as OpenFOAM's (not used: the solver is sphSolve)
     c.startFrom = dict.word("startFrom", {"startTime", "latestTime"}, "latestTime");
     c.startTime = dict.scalar("startTime", 0.0);
     if (dict.found("stopAt")) dict.word("stopAt", {"endTime"});
@@ -60,6 +61,9 @@ void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
     } else {
         p.P0 = dict.positiveScalar("P0");
     }
+    if (!std::isfinite(p.P0) || !std::isfinite(p.soundSpeed()))
+        dict.fail(dict.found("P0") ? "P0" : "speedOfSound", "with rho0 " + std::to_string(p.rho0) + " and gamma " +
+                                                                std::to_string(p.gamma) + " the equation of state overflows");
     p.chi = dict.scalar("backgroundPressure", 0.0);
     const std::vector<double> g = dict.scalarList("gravity");
     if (static_cast<int>(g.size()) != p.dimension)

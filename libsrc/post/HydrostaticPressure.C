@@ -40,9 +40,8 @@ std::string describeHydrostatic(const SurfaceErrorSettings& s) {
 
 SolutionKind hydrostaticSolution(const std::string& caseDir, const SurfaceErrorSettings& s) {
     const PhysicsParameters& p = s.physics;
-    const double g = p.gravityMagnitude();
-    double up[3];
-    for (int d = 0; d < 3; ++d) up[d] = -p.gravity[d] / g;
+    const double g = p.gravityMagnitude();   // > 0: checked when the kind's coefficients are read
+    const std::array<double, 3> up = p.up();
     SolutionKind kind;
     kind.sampleColumns = {"height", "detected_pressure"};
     kind.profileColumn = "hydrostatic_pressure";

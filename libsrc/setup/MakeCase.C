@@ -148,7 +148,13 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
                 s.position[d].push_back(x[d]);
                 s.velocity[d].push_back(0.0);
             }
-            s.density.push_back(eos.density(p.chi + p.rho0 * g * (lattice.top - heightAlong(up, x))));
+            const double density = eos.density(p.chi + p.rho0 * g * (lattice.top - heightAlong(up, x)));
+            if (!std::isfinite(density)) {
+                const Dictionary properties = Dictionary::readFile(caseDir + "/constant/fluidProperties");
+                properties.fail("gravity", "the hydrostatic pressure rho0 |g| depth in fluid block '" + name +
+                                               "' overflows the equation of state (|g| = " + std::to_string(g) + ")");
+            }
+            s.density.push_back(density);
         }
     }
     // Still-water level and depth for the wall force scaling: the highest fluid top and the fluid's

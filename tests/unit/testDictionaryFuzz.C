@@ -40,17 +40,9 @@ constexpr std::chrono::seconds readLimit{10};
 // sphMakeCase's fill is skipped above this many lattice points (see fillBound).
 constexpr double maxFill = 1e6;
 
-// Holes in readers outside libsrc/dictionary/ (being rewritten elsewhere, so not mended here), by the
-// finding they cause. Remove an entry once its reader is mended: an entry no mutation hits fails the test.
-const std::set<std::string> allowList = {
-    // readControlDict (caseio/CaseSettings.C) lets the keyword application through checkKeys but never
-    // reads its value, so `application sphSolve startFrom;` passes.
-    "controlDict: accepted a second value in 'application'",
-    // readFluidProperties (caseio/CaseSettings.C) computes P0 = rho0 c0^2 / gamma without a check, so
-    // rho0 1e308 gives P0 = inf, and makeCase (setup/MakeCase.C) then fills with NaN densities.
-    "fluidProperties: accepted a non-finite P0",
-    "fluidProperties: accepted a non-finite particle density",
-};
+// Holes in the readers the fuzz found, by the finding they cause, while they wait to be mended (empty: every
+// one found so far is mended). An entry no mutation hits fails the test.
+const std::set<std::string> allowList = {};
 
 // A reader's results, by name: each must be finite when the reader accepts a file. No values: the
 // reader did not run (makeCase on too large a fill).
@@ -65,14 +57,11 @@ Values physicsValues(const PhysicsParameters& p) {
                 {"gamma", p.gamma},
                 {"P0", p.P0},
                 {"chi", p.chi},
-                {"tau", p.tau},
-                {"epsilon", p.epsilon},
-                {"nu", p.nu},
-                {"delta", p.delta},
-                {"repulsionCoefficient", p.repulsionCoefficient},
                 {"solidSpacing", p.solidSpacing},
                 {"stillWaterLevel", p.stillWaterLevel},
                 {"stillWaterDepth", p.stillWaterDepth}};
+    for (const Coefficients* c : {&p.viscosityCoeffs, &p.diffusionCoeffs, &p.boundaryCoeffs})
+        for (const auto& [key, value] : c->numbers) v.push_back({key, value});
     for (int d = 0; d < 3; ++d) {
         v.push_back({"domainMin", p.domainMin[d]});
         v.push_back({"domainMax", p.domainMax[d]});
@@ -279,10 +268,10 @@ std::uint32_t seedOf(const std::string& relativePath) {
 TEST(DictionaryFuzz, TutorialDictionariesSurviveRandomDamage) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<fs::path> tutorials;
-    for (const auto& e : fs::directory_iterator(sphtest::tutorialsDir()))
+    for (const auto& e : fs::directory_iterator((fs::path(sphtest::sourceDir()) / "tutorials")))
         if (fs::is_directory(e.path() / "system")) tutorials.push_back(e.path());
     std::sort(tutorials.begin(), tutorials.end());
-    ASSERT_FALSE(tutorials.empty()) << sphtest::tutorialsDir();
+    ASSERT_FALSE(tutorials.empty()) << (fs::path(sphtest::sourceDir()) / "tutorials");
 
     sphtest::Watchdog watchdog(readLimit);
     Findings findings;

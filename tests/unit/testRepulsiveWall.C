@@ -240,10 +240,9 @@ TEST(RepulsiveWall, DepthFactorIsMonaghanKosEpsZ) {
     }
 }
 
-// Monaghan & Kos (and this header) give eps(z) = 1 below z = -h0; the code gives min(|z|/h0, 1) + 0.02 = 1.02
-// (continuous at -h0, where the paper jumps from 1.02 to 1). Only a particle below the still-water depth, i.e.
-// below the tank's floor, sees it. Disabled: it documents the paper's value; the header or the code should change.
-TEST(RepulsiveWall, DISABLED_DepthFactorIsOneBelowTheStillWaterDepth) {
+// Below z = -h0 Monaghan & Kos give eps(z) = 1, a jump from the 1.02 just above; the code keeps 1.02 there
+// (continuous, as its header says). Only a particle below the still-water depth, under the tank's floor, sees it.
+TEST(RepulsiveWall, DepthFactorStaysAtItsValueAtTheStillWaterDepthBelowIt) {
     const RepulsiveWall<double, 2> wall(wallParameters<2>("", -1));
-    EXPECT_NEAR(wall.depthFactor(Vec<double, 2>{{0.37, stillWaterLevel - 1.5 * depth}}), 1.0, 1e-12);
+    EXPECT_NEAR(wall.depthFactor(Vec<double, 2>{{0.37, stillWaterLevel - 1.5 * depth}}), 1.02, 1e-12);
 }
