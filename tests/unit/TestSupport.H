@@ -1,8 +1,10 @@
 // Helpers shared by the test files: temporary case folders written from dictionary text, running the
 // applications and capturing their output and exit code, and hashing a case's results.
 #pragma once
+#include <gtest/gtest.h>
 #include <string>
 #include <vector>
+#include "core/FatalError.H"
 
 namespace sphtest {
 
@@ -54,5 +56,17 @@ void expectRejected(const RunResult& r, const std::vector<std::string>& mentions
 // A digest of every regular file under the case's time directories, constant/ and the .pvd: used to
 // prove that a rejected command left every result untouched.
 std::string resultsDigest(const std::string& caseDir);
+
+// The message of the sph::FatalError thrown by f; a test failure if nothing (or something else) is thrown.
+template <class F>
+std::string errorOf(F f) {
+    try {
+        f();
+    } catch (const sph::FatalError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected a FatalError";
+    return "";
+}
 
 } // namespace sphtest

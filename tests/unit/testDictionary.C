@@ -3,6 +3,7 @@
 #include "dictionary/Dictionary.H"
 
 #include <gtest/gtest.h>
+#include "TestSupport.H"
 
 #include <cstdio>
 #include <fstream>
@@ -11,24 +12,13 @@
 
 using sph::Dictionary;
 using sph::FatalError;
+using sphtest::errorOf;
 
 namespace {
 
 const char* const file = "system/controlDict";
 
 Dictionary parse(const std::string& text) { return Dictionary::parse(text, file); }
-
-// The message of the FatalError thrown by f; a test failure if nothing (or something else) is thrown.
-template <class F>
-std::string errorOf(F f) {
-    try {
-        f();
-    } catch (const FatalError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected a FatalError";
-    return "";
-}
 
 std::string parseError(const std::string& text) {
     return errorOf([&] { parse(text); });

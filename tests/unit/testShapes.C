@@ -22,18 +22,6 @@ std::unique_ptr<Shape> shape(const std::string& text, int dim) {
     return Shape::New(Dictionary::parse(text, file), dim);
 }
 
-// The message of the FatalError thrown by f; a test failure if nothing (or something else) is thrown.
-template <class F>
-std::string errorOf(F f) {
-    try {
-        f();
-    } catch (const FatalError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected a FatalError";
-    return "";
-}
-
 bool mentions(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
 
 // The fluid particles sphMakeCase makes of one fluid block in an empty domain (no walls, no bodies).
