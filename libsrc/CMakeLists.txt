@@ -1,6 +1,6 @@
 # One shared library, libsph, from folders of one idea each. Host sources are *.C; the CUDA backend's
 # sources (*.cu) are added only when the CUDA language is on.
-set(SPH_FOLDERS core kernels eos grid interactions viscosity diffusion boundaries bodies integrators backends dictionary caseio vtkio setup setup/shapes solver post parallel)
+set(SPH_FOLDERS core kernels eos grid interactions viscosity diffusion boundaries bodies integrators backends dictionary caseio vtkio setup setup/shapes solver functionObjects post parallel)
 set(SPH_SOURCES)
 set(SPH_CUDA_SOURCES)
 foreach(folder ${SPH_FOLDERS})

@@ -24,7 +24,7 @@ void readPoint(const Dictionary& dict, const std::string& key, int dimension, do
 ControlSettings readControlDict(const std::string& caseDir) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/controlDict");
     dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl", "writeInterval",
-                    "maxCFL", "maxDeltaT", "precision", "backend", "guards"});
+                    "maxCFL", "maxDeltaT", "precision", "backend", "guards", "functions"});
     ControlSettings c;
     if (dict.found("application")) dict.word("application");   // one word, as OpenFOAM's (not used: the solver is sphSolve)
     c.startFrom = dict.word("startFrom", {"startTime", "latestTime"}, "latestTime");

@@ -21,6 +21,7 @@ struct ControlSettings {
     double densityBand = 0.5;              // guards { densityBand; }: rho within rho0 (1 +- band)
 };
 
+// The `functions` sub-dictionary is the function objects' (functionObjects/FunctionObjectList.H checks it).
 ControlSettings readControlDict(const std::string& caseDir);
 
 // Fluid properties and schemes (the parts of PhysicsParameters the user sets in constant/ and system/).

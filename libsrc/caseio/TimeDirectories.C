@@ -21,16 +21,12 @@ std::string timeName(double t) {
     return buffer;
 }
 
-namespace {
-
 bool parseTime(const std::string& name, double& value) {
     if (name.empty()) return false;
     char* end = nullptr;
     value = std::strtod(name.c_str(), &end);
     return end && *end == '\0' && (std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-');
 }
-
-} // namespace
 
 std::string checkCaseDir(const std::string& caseDir) {
     std::string dir = caseDir.empty() ? "." : caseDir;

@@ -15,6 +15,8 @@ struct TimeDirectory {
 
 // OpenFOAM-style name: shortest of %.6g .. %.12g that reads back as the value (so 0.15, 2.15, 1e-05).
 std::string timeName(double t);
+// A folder name that is a time (0, 0.05, 1e-05): its value; false for any other name.
+bool parseTime(const std::string& name, double& value);
 
 // Numeric directories holding a particle file, in increasing time.
 std::vector<TimeDirectory> listTimes(const std::string& caseDir);

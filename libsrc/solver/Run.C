@@ -15,6 +15,7 @@
 #include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
+#include "functionObjects/FunctionObjectList.H"
 #include "solver/Engine.H"
 #include "solver/Guards.H"
 #include "solver/Partition.H"
@@ -114,6 +115,7 @@ int runSolve(const SolveOptions& o) {
     Backend backend = Backend::cpu;
     std::string why = "backend cpu in controlDict";
     std::unique_ptr<Engine> engine;
+    FunctionObjectList functions;
     partition->agreeOnSetup([&] {
         caseDir = checkCaseDir(o.caseDir);
         root = partition->timeRoot(caseDir);
@@ -148,6 +150,7 @@ int runSolve(const SolveOptions& o) {
         }
         if (backend == Backend::cuda) useCudaDevice(partition->localRank() % cudaDeviceCount());
         engine = makeEngine(backend, control.precisionBytes, params);
+        functions = FunctionObjectList({caseDir, state.time, state.step}, o.parallel);
     });
     if (partition->master()) banner(o, caseDir);
     state.precisionBytes = control.precisionBytes;
@@ -164,6 +167,7 @@ int runSolve(const SolveOptions& o) {
         << "Memory     : " << engine->deviceBytes() / 1048576.0 << " MiB particle data ("
         << (total ? engine->deviceBytes() / total : 0) << " bytes/particle" << (o.parallel ? ", rank 0" : "") << ")\n";
     partition->describe(log);
+    functions.describe(log);
     for (const std::string& warning : caseWarnings(params, control, state.time)) log << "--> SPH Warning : " << warning << "\n";
     log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
         << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n"
@@ -176,6 +180,7 @@ int runSolve(const SolveOptions& o) {
     const std::clock_t cpuStart = std::clock();
     auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
     const double startTime = engine->time();
+    const std::int64_t startStep = state.step;
     std::int64_t steps = 0, stepsSinceWrite = 0;
     double lastWriteWall = 0, lastProgressWall = 0;
     StepReport last;
@@ -201,6 +206,7 @@ int runSolve(const SolveOptions& o) {
 
     const double wi = control.writeInterval;
     double firstDeltaT = 0, stepSeconds = 0;
+    functions.execute(*engine, startStep, startTime);
     while (engine->time() < control.endTime) {
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
         const double nextWrite = std::min(k * wi, control.endTime);
@@ -218,8 +224,9 @@ int runSolve(const SolveOptions& o) {
         const bool landing = engine->time() == nextWrite;  // a landing step may be legitimately short
         const bool collapsed = !guard && !landing && last.deltaT < control.timeStep.minDeltaTFraction * firstDeltaT;
         const int signal = stopSignal;
-        // What is written, or sent to the other ranks, must have passed its guards: wait for them.
-        if (!guard && (landing || signal || o.parallel)) guard = engine->guard();
+        // What is written, recorded by a function object or sent to the other ranks, must have passed its guards:
+        // wait for them (a function object executes only after a step whose guards are known to have passed).
+        if (!guard && (landing || signal || o.parallel || functions.due(startStep + steps))) guard = engine->guard();
         stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
         // Every rank must take the same branch below: the guard, a signal and the master's progress
         // clock are combined over the ranks (dt, and with it `collapsed`, is already the same on all).
@@ -246,6 +253,7 @@ int runSolve(const SolveOptions& o) {
             return 3;
         }
         partition->exchange(*engine);
+        functions.execute(*engine, startStep + steps, engine->time());
         if (engine->time() == nextWrite || flags[1]) {
             partition->owned(*engine, state);
             writeParticleTime(root, state, params, partition->showsSolids());
@@ -255,6 +263,7 @@ int runSolve(const SolveOptions& o) {
             report(false);
         }
         if (flags[1]) {
+            functions.end(*engine, startStep + steps, engine->time());
             if (partition->master())
                 std::cerr << "\n" << fatalPrefix() << "\nstopped by signal "
                           << (flags[1] == SIGINT ? "SIGINT" : "SIGTERM") << " at Time = " << timeName(engine->time())
@@ -264,6 +273,7 @@ int runSolve(const SolveOptions& o) {
         }
     }
 
+    functions.end(*engine, startStep + steps, engine->time());
     const double w = wall();
     const std::string series = partition->written(caseDir);
     log << "End of run: " << steps << " steps to Time = " << timeName(engine->time()) << ", " << total

@@ -1,0 +1,48 @@
+// Function objects, OpenFOAM style: code that sphSolve's time loop runs on the state after a step, named in
+// system/controlDict:
+//     functions { minMax { type fieldMinMax; executeInterval 10; enabled yes; } }
+// Each type registers itself from its own file (functionObjects/<Type>.C) in FunctionObjectTable, with the
+// keywords it reads beyond the ones every entry takes (type, executeInterval, enabled), so a new type is that
+// file and nothing else. They run on the host and ask the engine for what they need reduced where the
+// particles are (Engine::extremes: a few numbers back from the device), never for the particles themselves.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include "core/RunTimeSelection.H"
+
+namespace sph {
+
+class Engine;
+
+// Where the run starts: the case, and the time and step of the state it starts from (a restart's, or 0).
+struct RunStart {
+    std::string caseDir;
+    double time = 0;
+    std::int64_t step = 0;
+};
+
+class FunctionObject {
+public:
+    explicit FunctionObject(std::string name) : name_(std::move(name)) {}
+    virtual ~FunctionObject() = default;
+    FunctionObject(const FunctionObject&) = delete;
+    FunctionObject& operator=(const FunctionObject&) = delete;
+
+    // Its name in the functions dictionary (also the name of its postProcessing folder).
+    const std::string& name() const { return name_; }
+    // Records the state the engine holds at `step` (counted from the case's start, so a restart goes on
+    // counting) and `time`. Called only on a state that passed its guards.
+    virtual void execute(Engine& engine, std::int64_t step, double time) = 0;
+
+private:
+    std::string name_;
+};
+
+// The table the types register in: a maker from the entry's name, its dictionary (read there: it does not
+// outlive the call) and the run's start.
+using FunctionObjectMaker = std::unique_ptr<FunctionObject> (*)(const std::string& name, const Dictionary& dict,
+                                                                const RunStart& start);
+using FunctionObjectTable = SelectionTable<FunctionObjectMaker>;
+
+} // namespace sph

@@ -1,0 +1,63 @@
+#include "functionObjects/FunctionObjectList.H"
+#include <algorithm>
+#include "dictionary/Dictionary.H"
+
+namespace sph {
+
+FunctionObjectList::FunctionObjectList(const RunStart& start, bool parallel) {
+    const Dictionary control = Dictionary::readFile(start.caseDir + "/system/controlDict");
+    if (!control.found("functions")) return;
+    const Dictionary& functions = control.subDict("functions");
+    struct Enabled {
+        std::string name, type;
+        const Dictionary* dict;
+        FunctionObjectMaker make;
+        long executeInterval;
+    };
+    std::vector<Enabled> enabled;
+    for (const std::string& name : functions.keys()) {
+        const Dictionary& dict = functions.subDict(name);
+        const FunctionObjectTable::Entry& entry = FunctionObjectTable::select(dict, "type");
+        std::vector<std::string> keys{"type", "executeInterval", "enabled"};
+        keys.insert(keys.end(), entry.keys.begin(), entry.keys.end());
+        dict.checkKeys(keys);
+        const long interval = dict.integer("executeInterval", 1);
+        if (interval < 1) dict.fail("executeInterval", "must be at least 1 (steps), got " + std::to_string(interval));
+        if (!dict.boolean("enabled", true)) continue;
+        if (parallel)
+            functions.fail(name, "function objects are not available in a decomposed run (-parallel) yet; run the "
+                                 "case serially, or set `enabled no;`");
+        enabled.push_back({name, dict.word("type"), &dict, entry.make, interval});
+    }
+    for (const Enabled& e : enabled) objects_.push_back({e.make(e.name, *e.dict, start), e.type, e.executeInterval});
+}
+
+bool FunctionObjectList::due(std::int64_t step) const {
+    return std::any_of(objects_.begin(), objects_.end(), [&](const Scheduled& s) { return due(s, step); });
+}
+
+void FunctionObjectList::run(Scheduled& s, Engine& engine, std::int64_t step, double time) {
+    s.object->execute(engine, step, time);
+    s.lastStep = step;
+}
+
+void FunctionObjectList::execute(Engine& engine, std::int64_t step, double time) {
+    for (Scheduled& s : objects_)
+        if (due(s, step)) run(s, engine, step, time);
+}
+
+void FunctionObjectList::end(Engine& engine, std::int64_t step, double time) {
+    for (Scheduled& s : objects_)
+        if (s.lastStep != step) run(s, engine, step, time);
+}
+
+void FunctionObjectList::describe(std::ostream& log) const {
+    if (objects_.empty()) return;
+    log << "Functions  :";
+    for (const Scheduled& s : objects_)
+        log << " " << s.object->name() << " (" << s.type << ", every " << s.executeInterval << " step"
+            << (s.executeInterval == 1 ? "" : "s") << ")";
+    log << "\n";
+}
+
+} // namespace sph
