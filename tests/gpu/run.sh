@@ -46,7 +46,7 @@ gpuTests() {
 }
 appTests() {
   say "application and bad-input tests on the cuda backend"
-  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*:FunctionObjects.*:Warnings.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
 [ "$mode" = accuracy ] || [ "$mode" = compare ] || gpuTests
