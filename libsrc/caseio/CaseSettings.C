@@ -24,7 +24,7 @@ void readPoint(const Dictionary& dict, const std::string& key, int dimension, do
 ControlSettings readControlDict(const std::string& caseDir) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/system/controlDict");
     dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl", "writeInterval",
-                    "maxCFL", "maxDeltaT", "precision", "backend", "guards", "functions"});
+                    "maxCFL", "maxDeltaT", "precision", "backend", "guards", "functions", "runTimeModifiable"});
     ControlSettings c;
     if (dict.found("application")) dict.word("application");   // one word, as OpenFOAM's (not used: the solver is sphSolve)
     c.startFrom = dict.word("startFrom", {"startTime", "latestTime"}, "latestTime");
@@ -39,6 +39,7 @@ ControlSettings readControlDict(const std::string& caseDir) {
     c.timeStep.maxDeltaT = dict.found("maxDeltaT") ? dict.positiveScalar("maxDeltaT") : 1e30;
     c.precisionBytes = dict.word("precision", {"float", "double"}, "double") == "float" ? 4 : 8;
     c.backend = dict.word("backend", {"auto", "cpu", "cuda"}, "auto");
+    c.runTimeModifiable = dict.boolean("runTimeModifiable", true);
     if (dict.found("guards")) {
         const Dictionary& guards = dict.subDict("guards");
         guards.checkKeys({"densityBand", "minDeltaTFraction"});
@@ -46,6 +47,29 @@ ControlSettings readControlDict(const std::string& caseDir) {
         if (guards.found("minDeltaTFraction")) c.timeStep.minDeltaTFraction = guards.positiveScalar("minDeltaTFraction");
     }
     return c;
+}
+
+std::vector<std::string> rereadControlDict(const std::string& caseDir, ControlSettings& control) {
+    ControlSettings now;
+    try {
+        now = readControlDict(caseDir);
+    } catch (const FatalError& e) {
+        return {std::string("--> SPH Warning : controlDict not re-read: ") + e.what() + "\n    (the run keeps the values it had)"};
+    }
+    std::vector<std::string> changes;
+    auto take = [&](const char* key, double& value, double fresh) {
+        if (fresh == value) return;
+        std::ostringstream o;
+        o << "controlDict: " << key << " " << value << " -> " << fresh;
+        changes.push_back(o.str());
+        value = fresh;
+    };
+    take("endTime", control.endTime, now.endTime);
+    take("writeInterval", control.writeInterval, now.writeInterval);
+    take("maxCFL", control.timeStep.maxCFL, now.timeStep.maxCFL);
+    take("maxDeltaT", control.timeStep.maxDeltaT, now.timeStep.maxDeltaT);
+    control.runTimeModifiable = now.runTimeModifiable;
+    return changes;
 }
 
 void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {

@@ -2,6 +2,7 @@
 // generated constant/particleProperties. Every keyword is checked against the valid list.
 #pragma once
 #include <string>
+#include <vector>
 #include "caseio/CaseState.H"
 #include "caseio/ParticleSnapshot.H"
 #include "solver/Parameters.H"
@@ -19,10 +20,16 @@ struct ControlSettings {
     int precisionBytes = 8;                // precision float | double
     std::string backend = "auto";          // auto | cpu | cuda
     double densityBand = 0.5;              // guards { densityBand; }: rho within rho0 (1 +- band)
+    bool runTimeModifiable = true;         // controlDict is read again at each write time
 };
 
 // The `functions` sub-dictionary is the function objects' (functionObjects/FunctionObjectList.H checks it).
 ControlSettings readControlDict(const std::string& caseDir);
+
+// runTimeModifiable (OpenFOAM's): controlDict read again during a run. endTime, writeInterval, maxCFL and
+// maxDeltaT take the file's values now; the rest stays as the run started. Returns what to log: each change
+// ("endTime 10 -> 0.5"), or why the file was not taken (a bad edit: the run keeps the values it had).
+std::vector<std::string> rereadControlDict(const std::string& caseDir, ControlSettings& control);
 
 // Fluid properties and schemes (the parts of PhysicsParameters the user sets in constant/ and system/).
 void readFluidProperties(const std::string& caseDir, PhysicsParameters& p);

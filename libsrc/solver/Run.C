@@ -204,10 +204,10 @@ int runSolve(const SolveOptions& o) {
         lastProgressWall = w;
     };
 
-    const double wi = control.writeInterval;
     double firstDeltaT = 0, stepSeconds = 0;
     functions.execute(*engine, startStep, startTime);
     while (engine->time() < control.endTime) {
+        const double wi = control.writeInterval;
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
         const double nextWrite = std::min(k * wi, control.endTime);
         const auto stepStart = std::chrono::steady_clock::now();
@@ -259,6 +259,8 @@ int runSolve(const SolveOptions& o) {
             writeParticleTime(root, state, params, partition->showsSolids());
             partition->written(caseDir);
             report(true);
+            if (control.runTimeModifiable)
+                for (const std::string& change : rereadControlDict(caseDir, control)) log << change << "\n" << std::endl;
         } else if (flags[2]) {
             report(false);
         }

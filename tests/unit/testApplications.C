@@ -329,3 +329,40 @@ TEST(Warnings, SlowSpeedOfSoundIsReportedAndTenTimesTheFlowSpeedIsNot) {
     r = runApp("sphSolve", "-case " + dir.path);
     EXPECT_EQ(r.output.find("SPH Warning"), std::string::npos) << r.output;
 }
+
+// runTimeModifiable: controlDict is read again at each write time. A bad edit is reported and the old values
+// kept; a good one (a shorter endTime) takes effect. The edits are made while the run is between writes.
+TEST(Applications, ControlDictIsReadAgainAtWriteTimes) {
+    TempDir dir("modifiable");
+    writeTankCase(dir.path, 0.01, 0.4, 0.2, 10.0, 0.02);
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    const std::string log = dir.path + "/log", controlDict = dir.path + "/system/controlDict";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const std::string exe = std::string(SPH_BIN_DIR) + "/sphSolve";
+        freopen(log.c_str(), "w", stdout);
+        freopen(log.c_str(), "a", stderr);
+        execl(exe.c_str(), "sphSolve", "-case", dir.path.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    auto waitFor = [&](const std::string& text) {
+        for (int i = 0; i < 1200 && readFile(log).find(text) == std::string::npos; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        return readFile(log).find(text) != std::string::npos;
+    };
+    EXPECT_TRUE(waitFor("Writing 0.02")) << readFile(log);
+    setEntry(controlDict, "maxCFL", "7");
+    EXPECT_TRUE(waitFor("controlDict not re-read")) << readFile(log);
+    setEntry(controlDict, "maxCFL", "0.2");
+    setEntry(controlDict, "endTime", "0.2");
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const std::string output = readFile(log);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+    EXPECT_NE(output.find("keyword 'maxCFL': must be at most 1"), std::string::npos) << output;
+    EXPECT_NE(output.find("controlDict: endTime 10 -> 0.2"), std::string::npos) << output;
+    EXPECT_NE(output.find("End of run"), std::string::npos) << output;
+    EXPECT_TRUE(fs::exists(dir.path + "/0.2/particles.bin"));
+    EXPECT_FALSE(fs::exists(dir.path + "/0.22"));
+}
