@@ -16,6 +16,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # Binaries find libsph next to them, so build-*/bin + lib can be carried to another machine.
 set(CMAKE_BUILD_RPATH "$ORIGIN/../lib")
+# And so do the installed ones, in <prefix>/bin and <prefix>/lib (CMake strips the build RPATH on install).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 
 # CUDA is optional: AUTO builds the CUDA backend when nvcc is found (also at /usr/local/cuda/bin).
 set(SPH_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO, ON or OFF")
@@ -68,6 +70,16 @@ add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-
 
 add_subdirectory(libsrc)
 add_subdirectory(applications)
+
+# cmake --install build --prefix P: the executables in P/bin (applications/), libsph in P/lib, and in
+# P/share/sph the environment (etc/bashrc, RunFunctions, ...) and the tutorials to copy, without the
+# results of any run in this tree (what cleanCase removes, and constant/particleProperties).
+install(TARGETS sph LIBRARY DESTINATION lib)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/etc/ DESTINATION share/sph/etc USE_SOURCE_PERMISSIONS
+        PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/tutorials/ DESTINATION share/sph/tutorials USE_SOURCE_PERMISSIONS
+        REGEX "/tutorials/[^/]+/(\\.?[0-9][^/]*|log\\.[^/]*|postProcessing|VTK|processor[0-9]+|[^/]*\\.pvd|[^/]*\\.png|constant/particleProperties)$"
+        EXCLUDE)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -4,6 +4,7 @@ function(sph_application name dir)
   set_source_files_properties(${appSources} PROPERTIES LANGUAGE CXX)
   add_executable(${name} ${appSources})
   target_link_libraries(${name} PRIVATE sph Boost::program_options)
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 
 sph_application(sphSolve solvers/sphSolve)

@@ -28,3 +28,8 @@ endif()
 add_test(NAME stress.ci COMMAND ${CMAKE_SOURCE_DIR}/tests/stress/runStress ci)
 set_tests_properties(stress.ci PROPERTIES LABELS cpu TIMEOUT 600
   ENVIRONMENT "SPH_BUILD_DIR=${CMAKE_BINARY_DIR};OUT=${CMAKE_BINARY_DIR}/stress-ci;WORK=${CMAKE_BINARY_DIR}/stress-ci/work")
+
+# The install as a user meets it: cmake --install into a temporary prefix, its etc/bashrc in a clean
+# environment, a tutorial copied out of every tree and run there (tests/install/runInstall).
+add_test(NAME install.tutorial COMMAND ${CMAKE_SOURCE_DIR}/tests/install/runInstall ${CMAKE_BINARY_DIR})
+set_tests_properties(install.tutorial PROPERTIES LABELS cpu TIMEOUT 300)
