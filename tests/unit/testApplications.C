@@ -38,6 +38,19 @@ struct SolvedTank {
     }
 };
 
+// sphSolve on the case in the background, its stdout and stderr into `log`: the caller signals or waits for it.
+pid_t startSolve(const std::string& caseDir, const std::string& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const std::string exe = std::string(SPH_BIN_DIR) + "/sphSolve";
+        freopen(log.c_str(), "w", stdout);
+        freopen(log.c_str(), "a", stderr);
+        execl(exe.c_str(), "sphSolve", "-case", caseDir.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
 } // namespace
 
 TEST(Applications, MakeCaseWritesVtkThatVtkReads) {
@@ -132,14 +145,7 @@ TEST(Applications, SignalWritesCurrentTimeAndExitsNonZero) {
     writeTankCase(dir.path, 0.005, 0.4, 0.2, 10.0, 5.0);
     ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
     const std::string log = dir.path + "/log";
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const std::string exe = std::string(SPH_BIN_DIR) + "/sphSolve";
-        freopen(log.c_str(), "w", stdout);
-        freopen(log.c_str(), "a", stderr);
-        execl(exe.c_str(), "sphSolve", "-case", dir.path.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = startSolve(dir.path, log);
     // Wait until the time loop runs, then interrupt.
     for (int i = 0; i < 200 && readFile(log).find("Starting time loop") == std::string::npos; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -337,14 +343,7 @@ TEST(Applications, ControlDictIsReadAgainAtWriteTimes) {
     writeTankCase(dir.path, 0.01, 0.4, 0.2, 10.0, 0.02);
     ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
     const std::string log = dir.path + "/log", controlDict = dir.path + "/system/controlDict";
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const std::string exe = std::string(SPH_BIN_DIR) + "/sphSolve";
-        freopen(log.c_str(), "w", stdout);
-        freopen(log.c_str(), "a", stderr);
-        execl(exe.c_str(), "sphSolve", "-case", dir.path.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = startSolve(dir.path, log);
     auto waitFor = [&](const std::string& text) {
         for (int i = 0; i < 1200 && readFile(log).find(text) == std::string::npos; ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
