@@ -9,6 +9,7 @@ endfunction()
 
 sph_application(sphSolve solvers/sphSolve)
 sph_application(sphMakeCase utilities/sphMakeCase)
+sph_application(sphCheckCase utilities/sphCheckCase)
 sph_application(sphBenchmark utilities/sphBenchmark)
 sph_application(sphDecompose utilities/sphDecompose)
 sph_application(sphReconstruct utilities/sphReconstruct)

@@ -4,6 +4,7 @@
 #pragma once
 #include <cuda_runtime.h>
 #include <cub/cub.cuh>
+#include <algorithm>
 #include <cstddef>
 #include <iostream>
 #include <string>
@@ -167,7 +168,25 @@ struct CudaBackend {
         Array<int> index, sortedKey;
         Array<char> temp;
         std::size_t bytes() const { return index.bytes() + sortedKey.bytes() + temp.bytes(); }
+        // What sortByKey will hold for n keys below nKeys: bytes() then, cub's temporary storage asked of cub
+        // (a size query: nothing is sorted, nothing allocated). Beyond an int's range the engine cannot run
+        // anyway; cub is asked for the largest count it takes.
+        static double bytesFor(double n, double nKeys) {
+            const int items = static_cast<int>(std::min(n, 2147483647.0)), keys = static_cast<int>(std::min(nKeys, 2147483646.0));
+            std::size_t sortBytes = 0, scanBytes = 0;
+            cub::DeviceRadixSort::SortPairs(nullptr, sortBytes, static_cast<const int*>(nullptr), static_cast<int*>(nullptr),
+                                            static_cast<const int*>(nullptr), static_cast<int*>(nullptr), items, 0, keyBits(keys));
+            cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, static_cast<int*>(nullptr), static_cast<int*>(nullptr), keys + 1);
+            return 2 * n * sizeof(int) + double(std::max(sortBytes, scanBytes));
+        }
     };
+
+    // The bits the radix sort looks at for keys below nKeys.
+    static int keyBits(int nKeys) {
+        int bits = 1;
+        while ((1 << bits) <= nKeys && bits < 31) ++bits;
+        return bits;
+    }
 
     // Stable radix sort of (key, index) pairs: ties keep index order, exactly as the host's counting sort,
     // so both backends visit neighbours in the same order.
@@ -179,8 +198,7 @@ struct CudaBackend {
         if (n > 0) {
             iotaKernel<<<(n + blockSize - 1) / blockSize, blockSize>>>(n, s.index.data());
             SPH_CUDA_CHECK(cudaGetLastError());
-            int bits = 1;
-            while ((1 << bits) <= nKeys && bits < 31) ++bits;
+            const int bits = keyBits(nKeys);
             std::size_t tempBytes = 0;
             SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, tempBytes, key, s.sortedKey.data(), s.index.data(),
                                                            order.data(), n, 0, bits));

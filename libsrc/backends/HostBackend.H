@@ -62,6 +62,7 @@ struct HostBackend {
     // scratch, as the device's sort does; the host's needs none kept.
     struct SortScratch {
         std::size_t bytes() const { return 0; }
+        static double bytesFor(double /*n*/, double /*nKeys*/) { return 0; }
     };
     static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart, SortScratch&) {
         sortByKey(n, nKeys, key, order, cellStart);

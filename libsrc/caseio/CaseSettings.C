@@ -1,4 +1,5 @@
 #include "caseio/CaseSettings.H"
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -70,6 +71,17 @@ std::vector<std::string> rereadControlDict(const std::string& caseDir, ControlSe
     take("maxDeltaT", control.timeStep.maxDeltaT, now.timeStep.maxDeltaT);
     control.runTimeModifiable = now.runTimeModifiable;
     return changes;
+}
+
+TimeDirectory startDirectory(const std::string& caseDir, const std::string& root, const ControlSettings& c,
+                             const std::string& timeOption, bool latestTime) {
+    if (!timeOption.empty()) return selectTimes(root, timeOption, false).front();
+    if (latestTime || c.startFrom == "latestTime") return selectTimes(root, "", true).front();
+    const std::vector<TimeDirectory> all = selectTimes(root, "", false);
+    for (const TimeDirectory& t : all)
+        if (std::abs(t.value - c.startTime) <= 1e-12 * std::max(1.0, std::abs(c.startTime))) return t;
+    throw FatalError(where(caseDir + "/system/controlDict", 0) + "keyword 'startTime': no time directory for " +
+                     timeName(c.startTime) + " (startFrom startTime)");
 }
 
 void readFluidProperties(const std::string& caseDir, PhysicsParameters& p) {
@@ -238,8 +250,11 @@ CaseState readTimeState(const std::string& caseDir, const std::string& timeName,
     const std::string path = caseDir + "/" + timeName + "/" + stateFileName;
     CaseState state = readStateFile(path);
     if (state.dimension != p.dimension)
-        throw FatalError(where(path, 0) + "dimension " + std::to_string(state.dimension) +
-                         " differs from constant/particleProperties (" + std::to_string(p.dimension) + ")");
+        throw FatalError(where(path, 0) + "the particle file is " + std::to_string(state.dimension) +
+                         "D but constant/particleProperties says " + std::to_string(p.dimension) + "D");
+    if (state.bodyHeight.size() != p.bodies.size())
+        throw FatalError(where(path, 0) +
+                         "the particle file does not match the bodies of constant/particleProperties (re-run sphMakeCase)");
     return state;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 #include "caseio/CaseState.H"
 #include "caseio/ParticleSnapshot.H"
+#include "caseio/TimeDirectories.H"
 #include "solver/Parameters.H"
 
 namespace sph {
@@ -31,6 +32,11 @@ ControlSettings readControlDict(const std::string& caseDir);
 // ("endTime 10 -> 0.5"), or why the file was not taken (a bad edit: the run keeps the values it had).
 std::vector<std::string> rereadControlDict(const std::string& caseDir, ControlSettings& control);
 
+// The time directory a run starts from: timeOption (sphSolve -time) or latestTime (-latestTime) when given,
+// else controlDict's startFrom. Under root (a decomposed run's processor<k>/), messages naming caseDir's controlDict.
+TimeDirectory startDirectory(const std::string& caseDir, const std::string& root, const ControlSettings& control,
+                             const std::string& timeOption, bool latestTime);
+
 // Fluid properties and schemes (the parts of PhysicsParameters the user sets in constant/ and system/).
 void readFluidProperties(const std::string& caseDir, PhysicsParameters& p);
 void readSchemes(const std::string& caseDir, PhysicsParameters& p);
@@ -42,7 +48,7 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
 PhysicsParameters readPhysics(const std::string& caseDir);
 
 // <case>/<time>/particles.bin of a case whose constant/particleProperties are p; a state of another
-// dimension is an error naming the file.
+// dimension or other bodies is an error naming the file.
 CaseState readTimeState(const std::string& caseDir, const std::string& timeName, const PhysicsParameters& p);
 
 // The particles as an output file shows them: pressure from the equation of state, solids at their

@@ -72,7 +72,19 @@ public:
     std::size_t offset = 0;
 };
 
+// What writeStateFile puts after the header: fluid positions (double), velocity and density (the run's
+// precision) and ids; solid positions and normals (double), body index and id; the bodies' heights.
+std::uint64_t payloadSize(std::uint64_t dim, std::uint64_t prec, std::uint64_t fluid, std::uint64_t solid, std::uint64_t bodies) {
+    return fluid * (dim * 8 + dim * prec + prec + 4) + solid * (2 * dim * 8 + 8) + bodies * 8;
+}
+
 } // namespace
+
+double stateFileBytes(int dimension, int precisionBytes, double fluid, double solid, double bodies) {
+    const std::uint64_t dim = dimension, prec = precisionBytes;
+    return sizeof(Header) + fluid * payloadSize(dim, prec, 1, 0, 0) + solid * payloadSize(dim, prec, 0, 1, 0) +
+           bodies * payloadSize(dim, prec, 0, 0, 1);
+}
 
 void writeStateFile(const std::string& path, const CaseState& s) {
     const int dim = s.dimension, prec = s.precisionBytes;
@@ -122,8 +134,7 @@ CaseState readStateFile(const std::string& path) {
         throw FatalError(where(path, 0) + "corrupt particle file header (dimension " + std::to_string(h.dimension) +
                          ", precision " + std::to_string(h.precisionBytes) + " bytes)");
     const std::uint64_t dim = h.dimension, prec = h.precisionBytes;
-    const std::uint64_t expected = h.fluid * (dim * 8 + dim * prec + prec + 4) + h.solid * (2 * dim * 8 + 8) + h.bodies * 8;
-    if (h.payloadBytes != expected)
+    if (h.payloadBytes != payloadSize(dim, prec, h.fluid, h.solid, h.bodies))
         throw FatalError(where(path, 0) + "corrupt particle file header (payload size does not match the counts)");
     std::vector<char> bytes(h.payloadBytes);
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));

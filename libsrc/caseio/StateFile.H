@@ -12,6 +12,10 @@ namespace sph {
 constexpr const char* stateFileName = "particles.bin";
 constexpr const char* vtkFileName = "particles.vtp";
 
+// The size of the particle file of a state with these counts (what a write of it takes on disk); doubles, as
+// sphCheckCase's counts for an absurd spacing exceed any integer type.
+double stateFileBytes(int dimension, int precisionBytes, double fluid, double solid, double bodies);
+
 void writeStateFile(const std::string& path, const CaseState& state);
 CaseState readStateFile(const std::string& path);
 

@@ -28,9 +28,18 @@ double heightAlong(const std::array<double, 3>& up, const Point& x) {
     return x[0] * up[0] + x[1] * up[1] + x[2] * up[2];
 }
 
-// A fluid block's lattice: whole rows of dp over the shape's bounds, as many as come nearest to their
-// extent while keeping the outer particle centres at least dp/4 inside it (a box's filled extent is
-// within 3/4 dp of the box), and the lattice points the shape contains.
+// A fluid block's lattice rows along each axis: whole rows of dp over the shape's bounds, as many as come
+// nearest to their extent while keeping the outer particle centres at least dp/4 inside it (a box's filled
+// extent is within 3/4 dp of the box).
+std::array<long long, 3> latticeRows(const Shape& shape, double dp) {
+    const Bounds extent = shape.bounds();
+    std::array<long long, 3> n{1, 1, 1};
+    for (int d = 0; d < shape.dimension(); ++d)
+        n[d] = static_cast<long long>(std::floor((extent.hi[d] - extent.lo[d]) / dp + 0.25));
+    return n;
+}
+
+// The lattice points the shape contains.
 struct FluidLattice {
     std::vector<Point> points;
     double top = -1e300;   // the highest corner of the points' cells along up: the free surface
@@ -39,13 +48,12 @@ struct FluidLattice {
 FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double, 3>& up) {
     const int dim = shape.dimension();
     const Bounds extent = shape.bounds();
-    int n[3] = {1, 1, 1};
-    for (int d = 0; d < dim; ++d) n[d] = static_cast<int>(std::floor((extent.hi[d] - extent.lo[d]) / dp + 0.25));
+    const std::array<long long, 3> n = latticeRows(shape, dp);
     FluidLattice out;
-    for (int k = 0; k < n[2]; ++k)
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i) {
-                const int idx[3] = {i, j, k};
+    for (long long k = 0; k < n[2]; ++k)
+        for (long long j = 0; j < n[1]; ++j)
+            for (long long i = 0; i < n[0]; ++i) {
+                const long long idx[3] = {i, j, k};
                 Point x{0, 0, 0};
                 for (int d = 0; d < dim; ++d) x[d] = extent.lo[d] + (idx[d] + 0.5) * dp;
                 if (!shape.contains(x, 0)) continue;
@@ -73,16 +81,15 @@ void addSurface(const Shape& shape, double db, Normals normals, const std::vecto
 
 } // namespace
 
-MadeCase makeCase(const std::string& caseDir, double dpOverride) {
-    const std::string path = caseDir + "/system/sphMakeCaseDict";
-    const Dictionary dict = Dictionary::readFile(path);
+CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
+    CaseLayout layout;
+    layout.path = caseDir + "/system/sphMakeCaseDict";
+    const Dictionary dict = Dictionary::readFile(layout.path);
     dict.checkKeys({"dimension", "dp", "hOverDp", "boundarySpacing", "domain", "fluid", "walls", "bodies"});
-    MadeCase made;
-    PhysicsParameters& p = made.parameters;
-    CaseState& s = made.state;
+    PhysicsParameters& p = layout.parameters;
     const int dim = static_cast<int>(dict.integer("dimension"));
     if (dim != 2 && dim != 3) dict.fail("dimension", "expected 2 or 3, got " + std::to_string(dim));
-    p.dimension = s.dimension = dim;
+    p.dimension = dim;
     p.dp = dict.positiveScalar("dp");
     if (dpOverride > 0) p.dp = dpOverride;
     else if (dpOverride < 0 || std::isnan(dpOverride))
@@ -102,9 +109,6 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
     const double g = p.gravityMagnitude();
     const std::array<double, 3> up = p.up();
 
-    // Bodies first: fluid inside them (or within dp/2 of their surface) is left out.
-    std::vector<std::unique_ptr<Shape>> bodyShapes;
-    std::vector<std::vector<std::string>> bodyOpen;
     if (dict.found("bodies")) {
         const Dictionary& bodies = dict.subDict("bodies");
         for (const std::string& name : bodies.keys()) {
@@ -126,23 +130,62 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
                 b.fail("min", "the body's bottom must start below the still-water level (0 < Y < depth), got Y = " +
                                   std::to_string(m.initialHeight));
             p.bodies.push_back(m);
-            bodyOpen.push_back(shape->openFaces(b));
-            bodyShapes.push_back(std::move(shape));
+            std::vector<std::string> open = shape->openFaces(b);
+            layout.bodies.push_back({name, std::move(shape), std::move(open)});
         }
     }
 
-    // Fluid blocks on the lattice lo + (i + 1/2) dp over each block's bounds, hydrostatic from the block's top.
-    const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
     const Dictionary& fluid = dict.subDict("fluid");
+    layout.fluidLine = fluid.line();
     for (const std::string& name : fluid.keys()) {
         const Dictionary& f = fluid.subDict(name);
-        const std::unique_ptr<Shape> shape = readShape(f, dim, {});
+        std::unique_ptr<Shape> shape = readShape(f, dim, {});
         if (!domain.contains(shape->bounds(), dim, 1e-12))
             f.fail("max", "fluid block '" + name + "' lies (partly) outside the domain");
-        const FluidLattice lattice = fluidLattice(*shape, p.dp, up);
+        layout.fluid.push_back({name, std::move(shape), {}});
+    }
+
+    if (dict.found("walls")) {
+        const Dictionary& walls = dict.subDict("walls");
+        for (const std::string& name : walls.keys()) {
+            const Dictionary& w = walls.subDict(name);
+            std::unique_ptr<Shape> shape = readShape(w, dim, {"open"});
+            if (!domain.contains(shape->bounds(), dim, 1e-12))
+                w.fail("max", "wall '" + name + "' lies (partly) outside the domain");
+            std::vector<std::string> open = shape->openFaces(w);
+            layout.walls.push_back({name, std::move(shape), std::move(open)});
+        }
+    }
+    return layout;
+}
+
+namespace {
+
+FatalError noFluid(const CaseLayout& layout, const std::string& why) {
+    return FatalError(where(layout.path, layout.fluidLine) + "no fluid particles: every fluid block is empty at dp = " +
+                      std::to_string(layout.parameters.dp) + why);
+}
+
+} // namespace
+
+MadeCase makeCase(const std::string& caseDir, double dpOverride) {
+    const CaseLayout layout = readCaseLayout(caseDir, dpOverride);
+    MadeCase made;
+    PhysicsParameters& p = made.parameters;
+    p = layout.parameters;
+    CaseState& s = made.state;
+    const int dim = s.dimension = p.dimension;
+    const double g = p.gravityMagnitude();
+    const std::array<double, 3> up = p.up();
+
+    // Fluid blocks on the lattice lo + (i + 1/2) dp over each block's bounds, hydrostatic from the block's top;
+    // fluid inside a body (or within dp/2 of its surface) is left out.
+    const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
+    for (const CaseLayout::Part& block : layout.fluid) {
+        const FluidLattice lattice = fluidLattice(*block.shape, p.dp, up);
         for (const Point& x : lattice.points) {
             bool covered = false;
-            for (const std::unique_ptr<Shape>& b : bodyShapes) covered = covered || b->contains(x, 0.5 * p.dp);
+            for (const CaseLayout::Part& b : layout.bodies) covered = covered || b.shape->contains(x, 0.5 * p.dp);
             if (covered) continue;
             for (int d = 0; d < dim; ++d) {
                 s.position[d].push_back(x[d]);
@@ -151,7 +194,7 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
             const double density = eos.density(p.chi + p.rho0 * g * (lattice.top - heightAlong(up, x)));
             if (!std::isfinite(density)) {
                 const Dictionary properties = Dictionary::readFile(caseDir + "/constant/fluidProperties");
-                properties.fail("gravity", "the hydrostatic pressure rho0 |g| depth in fluid block '" + name +
+                properties.fail("gravity", "the hydrostatic pressure rho0 |g| depth in fluid block '" + block.name +
                                                "' overflows the equation of state (|g| = " + std::to_string(g) + ")");
             }
             s.density.push_back(density);
@@ -168,23 +211,12 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
         p.stillWaterLevel = std::max(p.stillWaterLevel, heightAlong(up, x) + 0.5 * p.dp);
     }
     p.stillWaterDepth = p.stillWaterLevel - lowest;
-    if (s.fluidCount() == 0)
-        throw FatalError(where(path, fluid.line()) + "no fluid particles: every fluid block is empty at dp = " +
-                         std::to_string(p.dp) + " (or covered by a body)");
+    if (s.fluidCount() == 0) throw noFluid(layout, " (or covered by a body)");
 
-    if (dict.found("walls")) {
-        const Dictionary& walls = dict.subDict("walls");
-        for (const std::string& name : walls.keys()) {
-            const Dictionary& w = walls.subDict(name);
-            const std::unique_ptr<Shape> shape = readShape(w, dim, {"open"});
-            if (!domain.contains(shape->bounds(), dim, 1e-12))
-                w.fail("max", "wall '" + name + "' lies (partly) outside the domain");
-            addSurface(*shape, p.solidSpacing, Normals::inward, shape->openFaces(w), -1, s);
-        }
-    }
+    for (const CaseLayout::Part& wall : layout.walls) addSurface(*wall.shape, p.solidSpacing, Normals::inward, wall.open, -1, s);
     made.wallParticles = s.solidCount();
-    for (std::size_t b = 0; b < bodyShapes.size(); ++b) {
-        addSurface(*bodyShapes[b], p.solidSpacing, Normals::outward, bodyOpen[b], static_cast<int>(b), s);
+    for (std::size_t b = 0; b < layout.bodies.size(); ++b) {
+        addSurface(*layout.bodies[b].shape, p.solidSpacing, Normals::outward, layout.bodies[b].open, static_cast<int>(b), s);
         s.bodyHeight.push_back(p.bodies[b].initialHeight);
     }
     made.bodyParticles = s.solidCount() - made.wallParticles;
@@ -194,6 +226,56 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
     for (std::size_t k = 0; k < s.solidCount(); ++k) s.solidId.push_back(nf + static_cast<int>(k));
     s.precisionBytes = 8;
     return made;
+}
+
+namespace {
+
+// A surface's boundary particles at spacing db, sampled at a spacing coarse enough for about a million of
+// them and scaled by the count's db^(1 - dim): exact for any ordinary db, and an absurd one is never sampled.
+double surfaceParticles(const Shape& shape, double db, const std::vector<std::string>& open) {
+    const int dim = shape.dimension();
+    const Bounds b = shape.bounds();
+    double area = 0;   // of the bounds' faces, in units of db^(dim - 1)
+    for (int d = 0; d < dim; ++d) {
+        double face = 2;
+        for (int e = 0; e < dim; ++e)
+            if (e != d) face *= (b.hi[e] - b.lo[e]) / db;
+        area += face;
+    }
+    const double coarse = db * std::max(1.0, std::pow(area / 1e6, 1.0 / (dim - 1)));
+    return std::round(shape.surface(coarse, Normals::inward, open).size() * std::pow(coarse / db, dim - 1));
+}
+
+} // namespace
+
+CaseEstimate estimateCase(const std::string& caseDir, double dpOverride) {
+    const CaseLayout layout = readCaseLayout(caseDir, dpOverride);
+    CaseEstimate e;
+    PhysicsParameters& p = e.parameters;
+    p = layout.parameters;
+    const std::array<double, 3> up = p.up();
+    // The still water spans the blocks' lattices (what makeCase measures from the points, for boxes).
+    double lowest = 1e300;
+    p.stillWaterLevel = -1e300;
+    for (const CaseLayout::Part& block : layout.fluid) {
+        const std::array<long long, 3> n = latticeRows(*block.shape, p.dp);
+        const Point lo = block.shape->bounds().lo;
+        double points = 1;
+        for (int d = 0; d < p.dimension; ++d) points *= double(n[d]);
+        e.fluidBlocks.emplace_back(block.name, points);
+        e.fluid += points;
+        for (int corner = 0; corner < (1 << p.dimension); ++corner) {
+            Point c = lo;
+            for (int d = 0; d < p.dimension; ++d) c[d] += ((corner >> d) & 1) * n[d] * p.dp;
+            lowest = std::min(lowest, heightAlong(up, c));
+            p.stillWaterLevel = std::max(p.stillWaterLevel, heightAlong(up, c));
+        }
+    }
+    p.stillWaterDepth = p.stillWaterLevel - lowest;
+    if (e.fluid == 0) throw noFluid(layout, "");
+    for (const CaseLayout::Part& wall : layout.walls) e.wallParticles += surfaceParticles(*wall.shape, p.solidSpacing, wall.open);
+    for (const CaseLayout::Part& body : layout.bodies) e.bodyParticles += surfaceParticles(*body.shape, p.solidSpacing, body.open);
+    return e;
 }
 
 void writeInitialCase(const std::string& caseDir, const MadeCase& made) {

@@ -7,6 +7,8 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include "backends/HostBackend.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/TimeDirectories.H"
@@ -77,6 +79,30 @@ std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
 
 } // namespace
 
+TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp, int steps, double maxSeconds,
+                      const std::string& what) {
+    // Steps that fail their guards do nothing after the first: time only steps that ran. The last step's guards
+    // are read at the end, which also waits for the device.
+    auto run = [&](int count, double seconds) {
+        const auto start = std::chrono::steady_clock::now();
+        auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        int taken = 0;
+        bool failed = false;
+        while (taken < count && !failed && (taken == 0 || elapsed() < seconds)) {
+            failed = engine.step(control, 1e30).earlierGuard != 0;
+            taken += !failed;
+        }
+        if (failed || engine.guard()) throw FatalError(what + " failed its guards (solver/Guards.H)");
+        return std::make_pair(taken, elapsed());
+    };
+    if (warmUp > 0) run(warmUp, 1e30);
+    TimedSample sample;
+    const double startTime = engine.time();
+    std::tie(sample.steps, sample.seconds) = run(steps, maxSeconds);
+    sample.simulated = engine.time() - startTime;
+    return sample;
+}
+
 std::size_t countInteractions(const CaseState& s, const PhysicsParameters& p) {
     return p.dimension == 2 ? countPairs<2>(s, p) : countPairs<3>(s, p);
 }
@@ -141,20 +167,10 @@ int runBenchmark(const BenchmarkOptions& o) {
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
             CaseState state = made.state;
             engine->upload(state);
-            TimeStepControl control;
-            // Steps that fail their guards do nothing after the first: time only steps that ran. The last
-            // step's guards are read at the end, which also waits for the device.
-            auto steps = [&](int count) {
-                bool failed = false;
-                for (int k = 0; k < count && !failed; ++k) failed = engine->step(control, 1e30).earlierGuard != 0;
-                if (failed || engine->guard())
-                    throw FatalError("a benchmark step (" + row.precision + ", " + row.backend + ", dp " + std::to_string(dp) +
-                                     ") failed its guards (solver/Guards.H)");
-            };
-            steps(5);   // warm-up (first launches, caches)
-            const auto start = std::chrono::steady_clock::now();
-            steps(o.steps);
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double wall = timeSteps(*engine, TimeStepControl(), 5, o.steps, 1e30,
+                                          "a benchmark step (" + row.precision + ", " + row.backend + ", dp " +
+                                              std::to_string(dp) + ")")
+                                    .seconds;
             engine->download(state);
             const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
             const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 #include "caseio/CaseState.H"
+#include "solver/Engine.H"
 #include "solver/Parameters.H"
 
 namespace sph {
@@ -21,6 +22,17 @@ struct BenchmarkOptions {
 };
 
 int runBenchmark(const BenchmarkOptions& options);
+
+// A short timed run of an engine, no writes: `warmUp` untimed steps (first launches, caches), then `steps` timed
+// ones, or fewer when maxSeconds have passed (at least one). A step that fails its guards (solver/Guards.H) is a
+// FatalError naming `what`.
+struct TimedSample {
+    int steps = 0;
+    double seconds = 0;     // wall time of the timed steps
+    double simulated = 0;   // the simulated time they advanced
+};
+TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp, int steps, double maxSeconds,
+                      const std::string& what);
 
 // Pairs within the kernel support seen by the fluid particles in one force evaluation: fluid-fluid
 // (each ordered pair, as the gather loop evaluates them) and fluid-boundary.

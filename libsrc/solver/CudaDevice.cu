@@ -30,4 +30,13 @@ std::string cudaDeviceName() {
            std::to_string(prop.totalGlobalMem >> 20) + " MiB";
 }
 
+double cudaFreeBytes() {
+    std::size_t freeBytes = 0, totalBytes = 0;
+    if (cudaMemGetInfo(&freeBytes, &totalBytes) != cudaSuccess) {
+        cudaGetLastError();
+        return 0;
+    }
+    return double(freeBytes);
+}
+
 } // namespace sph

@@ -59,14 +59,28 @@ public:
 
 enum class Backend { cpu, cuda };
 
+// The backend controlDict's `backend` word asks for (auto: cuda when a device is present), and why, for the log.
+// cuda without a device is a FatalError naming controlDictPath.
+struct BackendChoice {
+    Backend backend = Backend::cpu;
+    std::string why;
+};
+BackendChoice chooseBackend(const std::string& word, const std::string& controlDictPath);
+// For a log: "cuda (the device's name, SMs, memory)" or "cpu (OpenMP, N threads)".
+std::string describeBackend(Backend backend);
+
 // Picks and builds the instantiation for these parameters. precisionBytes: 4 or 8.
 std::unique_ptr<Engine> makeEngine(Backend backend, int precisionBytes, const PhysicsParameters& parameters);
 std::unique_ptr<Engine> makeHostEngine(int precisionBytes, const PhysicsParameters& parameters);
 std::unique_ptr<Engine> makeCudaEngine(int precisionBytes, const PhysicsParameters& parameters);
+// The bytes the engine makeEngine would build holds for these counts (its deviceBytes() once it has stepped),
+// without building it: how a case's memory is judged before it is spent (sphCheckCase).
+double engineBytes(Backend backend, int precisionBytes, const PhysicsParameters& parameters, double fluid, double solid);
 // Number of CUDA devices usable now (0 without CUDA support or without a device).
 int cudaDeviceCount();
 // Makes device `index` current for this process (a decomposed run: one device per rank on a host).
 void useCudaDevice(int index);
 std::string cudaDeviceName();   // the current device
+double cudaFreeBytes();         // the current device's free memory now
 
 } // namespace sph

@@ -270,6 +270,15 @@ public:
         return bytes + sortScratch_.bytes() + words_.bytes();
     }
 
+    // What deviceBytes() will say, once the first step has sized the sort, for these counts and without building the
+    // engine: sphCheckCase's memory figure. The same arrays; a moving body's grid (the cells around it) is left out.
+    static double bytesFor(const PhysicsParameters& p, double fluid, double solid) {
+        const double fluidCells = gridCells(p, p.cellsPerSupport), wallCells = gridCells(p, 1);
+        return fluid * bytesPerFluidParticle() + solid * 2 * Dim * sizeof(Real) +
+               (fluidCells + 1 + wallCells + 1) * sizeof(int) + B::SortScratch::bytesFor(fluid, fluidCells) +
+               wordCount * sizeof(Real);
+    }
+
 private:
     FluidView<Real, Dim> view() {
         FluidView<Real, Dim> v;
@@ -379,6 +388,15 @@ private:
         B::upload(solidCellStart_, groupCellStart);
         for (int group = 0; group < groups; ++group) view.group[group].cellStart = solidCellStart_.data() + groupOffsets_[group];
         solidView_ = view;
+    }
+
+    // The cells of the domain's grid at cellsPerSupport; one too large to build (its cells overflow an int) by its
+    // extent alone.
+    static double gridCells(const PhysicsParameters& p, int cellsPerSupport) {
+        double cells = 1;
+        for (int d = 0; d < Dim; ++d) cells *= (p.domainMax[d] - p.domainMin[d]) * cellsPerSupport / p.supportRadius() + 1;
+        if (cells > 1e9) return cells;
+        return CellGrid<Real, Dim>::forSupport(p.domainMin, p.domainMax, p.supportRadius(), cellsPerSupport).cellCount();
     }
 
     CellGrid<Real, Dim> boundingGrid(const CaseState& s, const std::vector<int>& members) const {

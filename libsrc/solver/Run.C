@@ -1,5 +1,4 @@
 #include "solver/Run.H"
-#include <omp.h>
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
@@ -15,7 +14,9 @@
 #include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
+#include "core/Text.H"
 #include "functionObjects/FunctionObjectList.H"
+#include "solver/CaseCheck.H"
 #include "solver/Engine.H"
 #include "solver/Guards.H"
 #include "solver/Partition.H"
@@ -52,17 +53,6 @@ void banner(const SolveOptions& o, const std::string& caseDir) {
               << "\nCase   : " << std::filesystem::absolute(caseDir).lexically_normal().string() << "\n\n";
 }
 
-// The start time directory: -time / -latestTime on the command line, else controlDict's startFrom.
-TimeDirectory startDirectory(const std::string& caseDir, const SolveOptions& o, const ControlSettings& c) {
-    if (!o.startTime.empty()) return selectTimes(caseDir, o.startTime, false).front();
-    if (o.latestTime || c.startFrom == "latestTime") return selectTimes(caseDir, "", true).front();
-    const std::vector<TimeDirectory> all = selectTimes(caseDir, "", false);
-    for (const TimeDirectory& t : all)
-        if (std::abs(t.value - c.startTime) <= 1e-12 * std::max(1.0, std::abs(c.startTime))) return t;
-    throw FatalError(where(caseDir + "/system/controlDict", 0) + "keyword 'startTime': no time directory for " +
-                     timeName(c.startTime) + " (startFrom startTime)");
-}
-
 // Names the violated guard and the first offending particles (id, position, field and value), by the rule the
 // device checked (solver/Guards.H).
 std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double band, const std::vector<int>& behind) {
@@ -93,14 +83,6 @@ std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double
     return std::to_string(count) + " particle(s) failed:" + o.str();
 }
 
-std::string seconds(double s) {
-    std::ostringstream o;
-    if (s < 120) o << std::fixed << std::setprecision(1) << s << " s";
-    else if (s < 7200) o << std::fixed << std::setprecision(1) << s / 60 << " min";
-    else o << std::fixed << std::setprecision(2) << s / 3600 << " h";
-    return o.str();
-}
-
 } // namespace
 
 int runSolve(const SolveOptions& o) {
@@ -112,8 +94,8 @@ int runSolve(const SolveOptions& o) {
     PhysicsParameters params;
     TimeDirectory start;
     CaseState state;
-    Backend backend = Backend::cpu;
-    std::string why = "backend cpu in controlDict";
+    BackendChoice choice;
+    CaseFindings resources;
     std::unique_ptr<Engine> engine;
     FunctionObjectList functions;
     partition->agreeOnSetup([&] {
@@ -123,33 +105,20 @@ int runSolve(const SolveOptions& o) {
         params = readPhysics(caseDir);
         params.densityBand = control.densityBand;
         partition->configure(caseDir, params);
-        start = startDirectory(root, o, control);
-        state = readStateFile(root + "/" + start.name + "/" + stateFileName);
-        if (state.dimension != params.dimension)
-            throw FatalError(where(root + "/" + start.name + "/" + stateFileName, 0) + "the particle file is " +
-                             std::to_string(state.dimension) + "D but constant/particleProperties says " +
-                             std::to_string(params.dimension) + "D");
-        if (state.bodyHeight.size() != params.bodies.size())
-            throw FatalError(where(root + "/" + start.name + "/" + stateFileName, 0) +
-                             "the particle file does not match the bodies of constant/particleProperties (re-run sphMakeCase)");
-        if (control.backend == "cuda") {
-            if (cudaDeviceCount() == 0)
-                throw FatalError(where(caseDir + "/system/controlDict", 0) +
-                                 "keyword 'backend': cuda requested but no CUDA device is available" +
-#ifdef SPH_HAVE_CUDA
-                                 std::string("")
-#else
-                                 std::string(" (this build has no CUDA support)")
-#endif
-                );
-            backend = Backend::cuda;
-            why = "backend cuda in controlDict";
-        } else if (control.backend == "auto") {
-            backend = cudaDeviceCount() > 0 ? Backend::cuda : Backend::cpu;
-            why = backend == Backend::cuda ? "auto: CUDA device found" : "auto: no CUDA device found";
+        start = startDirectory(caseDir, root, control, o.startTime, o.latestTime);
+        state = readTimeState(root, start.name, params);
+        choice = chooseBackend(control.backend, caseDir + "/system/controlDict");
+        if (choice.backend == Backend::cuda) useCudaDevice(partition->localRank() % cudaDeviceCount());
+        // What the run will take of the machine, judged before the engine takes it, as sphCheckCase judges it. The
+        // ranks of a decomposed run share the machine: sphCheckCase judges its serial run.
+        if (!o.parallel) {
+            judgeResource(memoryNeed(choice.backend, control.precisionBytes, params, double(state.fluidCount()),
+                                     double(state.solidCount())), resources);
+            const double writeBytes = bytesPerWrite(state.dimension, control.precisionBytes, double(state.fluidCount()),
+                                                    double(state.solidCount()), double(state.bodyHeight.size()));
+            judgeResource(diskNeed(caseDir, writeBytes, control, state.time), resources);
         }
-        if (backend == Backend::cuda) useCudaDevice(partition->localRank() % cudaDeviceCount());
-        engine = makeEngine(backend, control.precisionBytes, params);
+        engine = makeEngine(choice.backend, control.precisionBytes, params);
         functions = FunctionObjectList({caseDir, state.time, state.step}, o.parallel);
     });
     if (partition->master()) banner(o, caseDir);
@@ -157,9 +126,7 @@ int runSolve(const SolveOptions& o) {
     partition->load(*engine, state);
 
     const std::size_t nf = partition->total(state.fluidCount()), ns = state.solidCount(), total = nf + ns;
-    log << "Backend    : " << (backend == Backend::cuda ? "cuda (" + cudaDeviceName() + ")"
-                                                        : "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads)")
-        << "  [" << why << "]\n"
+    log << "Backend    : " << describeBackend(choice.backend) << "  [" << choice.why << "]\n"
         << "Precision  : " << (control.precisionBytes == 4 ? "float" : "double") << "\n"
         << "Engine     : " << engine->describe() << "\n"
         << "Particles  : " << nf << " fluid, " << ns << " boundary (" << total << " total)\n"
@@ -168,7 +135,10 @@ int runSolve(const SolveOptions& o) {
         << (total ? engine->deviceBytes() / total : 0) << " bytes/particle" << (o.parallel ? ", rank 0" : "") << ")\n";
     partition->describe(log);
     functions.describe(log);
-    for (const std::string& warning : caseWarnings(params, control, state.time)) log << "--> SPH Warning : " << warning << "\n";
+    std::vector<std::string> warnings = caseWarnings(params, control, state.time);
+    for (const std::vector<std::string>* found : {&resources.warnings, &resources.problems})
+        warnings.insert(warnings.end(), found->begin(), found->end());
+    for (const std::string& warning : warnings) log << "--> SPH Warning : " << warning << "\n";
     log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
         << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n"
         << std::endl;   // flushed: whoever watches the log (or signals the run) sees that the loop has started
@@ -195,7 +165,7 @@ int runSolve(const SolveOptions& o) {
                   << rate << "  particle-steps/s = " << rate * total << std::setprecision(6) << "\n"
                   << "max(c+|u|) = " << last.maxSignal << "  max|a| = " << last.maxAcceleration << "\n"
                   << "ExecutionTime = " << double(std::clock() - cpuStart) / CLOCKS_PER_SEC
-                  << " s  ClockTime = " << std::lround(w) << " s  ETA = " << seconds(remaining) << "\n"
+                  << " s  ClockTime = " << std::lround(w) << " s  ETA = " << durationText(remaining) << "\n"
                   << (written ? "Writing " + timeName(engine->time()) + "\n" : "") << std::endl;
         if (written) {
             lastWriteWall = w;

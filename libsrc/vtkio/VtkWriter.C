@@ -178,6 +178,11 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s) {
     commit(tmp, path);
 }
 
+double vtpBytesEstimate(double particles, int dimension) {
+    const double varying = 2 * dimension * sizeof(double) + 2 * sizeof(double) + sizeof(int);
+    return 4096 + particles * varying * 4 / 3;   // 4 base64 characters for 3 bytes, a few kB of XML
+}
+
 void writePvd(const std::string& path, const std::vector<PvdEntry>& series) {
     const std::string tmp = path + ".tmp";
     {

@@ -18,6 +18,12 @@ namespace sph {
 // never leaves a half-written file. Throws FatalError naming path on inconsistent sizes or failure.
 void writeVtp(const std::string& path, const ParticleSnapshot& s);
 
+// About the bytes writeVtp takes for this many particles of a moving flow (no extra scalars): the arrays whose
+// values vary (the dimension's components of position and velocity, density, pressure, id) in base64, as zlib
+// gains little on them and nearly all of the rest (zero components, kinds, the cells). A state at rest
+// compresses far better (sphMakeCase's 0/: a quarter of a later write), so it is no measure of the run's writes.
+double vtpBytesEstimate(double particles, int dimension);
+
 // One dataset of a ParaView collection: a time, the file (relative to the .pvd's folder, as ParaView
 // resolves it) and its part (a decomposed run's rank; ParaView joins the parts of one time).
 struct PvdEntry {
