@@ -37,10 +37,9 @@ public:
         try {
             uploadState(s);
         } catch (const FatalError& e) {
-            const std::size_t n = s.fluidCount() + s.solidCount();
             throw FatalError(std::string(e.what()) + "\nwhile loading " + std::to_string(s.fluidCount()) + " fluid and " +
                              std::to_string(s.solidCount()) + " boundary particles: about " +
-                             std::to_string(bytesPerFluidParticle() * s.fluidCount() + 3 * Dim * 8 * n) +
+                             std::to_string(std::llround(bytesFor(params_, double(s.fluidCount()), double(s.solidCount())))) +
                              " bytes of " + B::name + " memory needed");
         }
     }
