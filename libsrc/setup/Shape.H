@@ -58,6 +58,10 @@ public:
                                               const std::vector<std::string>& open) const = 0;
     // The names of the faces that can be left open (none for a shape without named faces).
     virtual std::vector<std::string> faces() const { return {}; }
+    // The shape grown outward by `distance` along its surface normals (distance < 0: shrunk), with the same
+    // faces; nullptr where shrinking leaves nothing. Layered walls are the surfaces of grown (a tank's
+    // walls) or shrunk (a solid's) copies, one spacing apart.
+    virtual std::unique_ptr<Shape> grown(double distance) const = 0;
 
     // The dictionary's optional `open` list, each one a face of this shape (an error names the file,
     // the line and the valid faces).
