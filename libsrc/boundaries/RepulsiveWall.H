@@ -19,6 +19,8 @@
 #include <cmath>
 #include "core/Math.H"
 #include "core/Vec.H"
+#include "boundaries/WallLayout.H"
+#include "solver/FluidView.H"
 #include "solver/Parameters.H"
 
 namespace sph {
@@ -28,6 +30,7 @@ struct RepulsiveWall {
     static constexpr const char* name = "repulsive";
     static constexpr const char* coeffsName = "repulsiveCoeffs";
     static constexpr bool coeffsRequired = false;
+    static constexpr bool carriesPressure = false;   // no wall state to extrapolate (DummyWall.H)
 
     Real A;
     Real invTwoH;
@@ -68,6 +71,9 @@ struct RepulsiveWall {
         if (c.words["strength"] == "hydrostatic" && !(p.gravityMagnitude() > 0))
             coeffs.fail("strength", "hydrostatic scales the walls by g d, but there is no gravity (constant/fluidProperties)");
     }
+
+    // One layer on the surface at the dictionary's boundarySpacing (setup/MakeCase.C).
+    static WallLayout layout(const PhysicsParameters& p) { return {1, p.solidSpacing, 0.0}; }
 
     SPH_HD SPH_INLINE Real tangentialWeight(Real xi) const {
         xi = mabs(xi);
@@ -114,6 +120,15 @@ struct RepulsiveWall {
         const Real R = A * (Real(1) - q) / msqrt(q);
         acceleration += (R * weight * strength) * n;
         return psi < Real(-0.5) * spacing;
+    }
+
+    // Boundary particle k as the fluid particle's neighbour in the rates loop (solver/Rates.H): the force above
+    // at xg, the fluid particle's position in the group's frame, with ug its velocity relative to the group.
+    template <class Pair, class Particle>
+    SPH_HD SPH_INLINE bool interact(const Pair&, const Particle&, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug,
+                                    const SolidView<Real, Dim>& s, int k, Real depthEps, Real&,
+                                    Vec<Real, Dim>& acceleration) const {
+        return accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), ug, depthEps, acceleration);
     }
 };
 

@@ -165,13 +165,14 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
 
 void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/constant/particleProperties");
-    dict.checkKeys({"dimension", "dp", "h", "mass", "domain", "solidSpacing", "stillWaterLevel", "stillWaterDepth", "fluidParticles", "solidParticles", "bodies"});
+    dict.checkKeys({"dimension", "dp", "h", "mass", "domain", "solidSpacing", "boundary", "stillWaterLevel", "stillWaterDepth", "fluidParticles", "solidParticles", "bodies"});
     p.dimension = static_cast<int>(dict.integer("dimension"));
     if (p.dimension != 2 && p.dimension != 3) dict.fail("dimension", "expected 2 or 3");
     p.dp = dict.positiveScalar("dp");
     p.h = dict.positiveScalar("h");
     p.mass = dict.positiveScalar("mass");
     p.solidSpacing = dict.positiveScalar("solidSpacing");
+    p.wallsMadeFor = dict.found("boundary") ? dict.word("boundary", typeNames(Boundaries<double, 2>{})) : "repulsive";
     p.stillWaterLevel = dict.scalar("stillWaterLevel");
     p.stillWaterDepth = dict.positiveScalar("stillWaterDepth");
     const Dictionary& domain = dict.subDict("domain");
@@ -214,6 +215,7 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
     o << "h               " << p.h << ";\n";
     o << "mass            " << p.mass << ";\n";
     o << "solidSpacing    " << p.solidSpacing << ";\n";
+    o << "boundary        " << p.boundary << ";  // the boundary kind the walls' layers were made for\n";
     o << "stillWaterLevel " << p.stillWaterLevel << ";  // initial free surface height\n";
     o << "stillWaterDepth " << p.stillWaterDepth << ";  // initial fluid depth\n";
     o << "fluidParticles  " << s.fluidCount() << ";\n";
@@ -236,11 +238,23 @@ void writeParticleProperties(const std::string& caseDir, const PhysicsParameters
         throw FatalError(where(path, 0) + "cannot write");
 }
 
+WallLayout wallLayoutOf(const std::string& boundary, const PhysicsParameters& p) {
+    WallLayout layout{1, p.solidSpacing, 0.0};
+    selectType<Boundaries<double, 2>>("boundary", boundary, [&](auto entry) { layout = decltype(entry)::type::layout(p); });
+    return layout;
+}
+
 PhysicsParameters readPhysics(const std::string& caseDir) {
     PhysicsParameters p;
     readParticleProperties(caseDir, p);
     readFluidProperties(caseDir, p);
     readSchemes(caseDir, p);
+    const WallLayout made = wallLayoutOf(p.wallsMadeFor, p), wanted = wallLayoutOf(p.boundary, p);
+    if (made.layers != wanted.layers || made.offset != wanted.offset || made.spacing != wanted.spacing)
+        Dictionary::readFile(caseDir + "/system/sphSchemes")
+            .fail("boundary", "the " + p.boundary + " boundary needs " + std::to_string(wanted.layers) +
+                                  " layer(s) of boundary particles, but sphMakeCase made the walls for " + p.wallsMadeFor +
+                                  " (" + std::to_string(made.layers) + "): run sphMakeCase again");
     const double g = p.gravityMagnitude();
     for (BodyMotion& b : p.bodies) b.gravity = g;
     return p;

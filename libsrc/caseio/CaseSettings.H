@@ -3,6 +3,7 @@
 #pragma once
 #include <string>
 #include <vector>
+#include "boundaries/WallLayout.H"
 #include "caseio/CaseState.H"
 #include "caseio/ParticleSnapshot.H"
 #include "caseio/TimeDirectories.H"
@@ -40,11 +41,14 @@ TimeDirectory startDirectory(const std::string& caseDir, const std::string& root
 // Fluid properties and schemes (the parts of PhysicsParameters the user sets in constant/ and system/).
 void readFluidProperties(const std::string& caseDir, PhysicsParameters& p);
 void readSchemes(const std::string& caseDir, PhysicsParameters& p);
+// The layers of boundary particles the boundary kind `boundary` needs (boundaries/Boundaries.H), for p's spacings.
+WallLayout wallLayoutOf(const std::string& boundary, const PhysicsParameters& p);
 // Geometry written by sphMakeCase.
 void readParticleProperties(const std::string& caseDir, PhysicsParameters& p);
 void writeParticleProperties(const std::string& caseDir, const PhysicsParameters& p, const CaseState& s);
 
-// All of the above, for a solver or a post-processing utility.
+// All of the above, for a solver or a post-processing utility. A case whose walls were made for another boundary
+// kind's layers than system/sphSchemes asks for is refused (an error naming sphSchemes' `boundary`).
 PhysicsParameters readPhysics(const std::string& caseDir);
 
 // <case>/<time>/particles.bin of a case whose constant/particleProperties are p; a state of another

@@ -29,7 +29,9 @@ struct FluidPair {
     explicit FluidPair(const PhysicsParameters& p) : kernel(p.h), viscosity(p), diffusion(p), mass(Real(p.mass)) {}
 
     // Adds neighbour j's contribution to particle i's rates. densitySum is the sum without the
-    // leading rho_i (applied once per particle by the caller); diffusionSum is added as it is.
+    // leading rho_i (applied once per particle by the caller); diffusionSum is added as it is. A wall particle
+    // as j (boundaries/DummyWall.H) takes no part in the density diffusion: withDiffusion false.
+    template <bool withDiffusion = true>
     SPH_HD SPH_INLINE void accumulate(const Particle& i, const Particle& j, const Vec<Real, Dim>& rij, Real r2,
                                       Real& densitySum, Real& diffusionSum, Vec<Real, Dim>& acceleration) const {
         // One division per pair where the formulas have five: divisions dominate the pair's instruction
@@ -41,7 +43,7 @@ struct FluidPair {
         const Real invRhoJ = Real(1) / j.rho;
         const Real volumeF = mass * F * invRhoJ;
         densitySum += ur * volumeF;
-        diffusion.add(i, j, rij, volumeF, diffusionSum);
+        if constexpr (withDiffusion) diffusion.add(i, j, rij, volumeF, diffusionSum);
         const Real coefficient = viscosity.withPressureTerm((i.p + j.p) * ((Real(1) / i.rho) * invRhoJ), i, j, ur, r2);
         acceleration -= (mass * coefficient * F) * rij;
         viscosity.addVelocityTerm(i, j, uij, r2, F, mass, acceleration);

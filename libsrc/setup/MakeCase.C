@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <fstream>
 #include "caseio/CaseSettings.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
@@ -21,6 +22,13 @@ std::unique_ptr<Shape> readShape(const Dictionary& dict, int dim, const std::vec
     keys.insert(keys.end(), own.begin(), own.end());
     dict.checkKeys(keys);
     return Shape::New(dict, dim);
+}
+
+// "(x y)" or "(x y z)", for messages.
+std::string pointText(const Point& x, int dim) {
+    std::string out = "(";
+    for (int d = 0; d < dim; ++d) out += (d ? " " : "") + std::to_string(x[d]);
+    return out + ")";
 }
 
 // What the hydrostatic pressure and a body's depth are measured along: the height against gravity.
@@ -67,16 +75,44 @@ FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double
     return out;
 }
 
-// A shape's boundary particles appended to the solid particles (body -1: a fixed wall).
-void addSurface(const Shape& shape, double db, Normals normals, const std::vector<std::string>& open, int body,
-                CaseState& s) {
-    for (const BoundaryParticle& q : shape.surface(db, normals, open)) {
-        for (int d = 0; d < shape.dimension(); ++d) {
-            s.solidPosition[d].push_back(q.x[d]);
-            s.solidNormal[d].push_back(q.normal[d]);
-        }
-        s.solidBody.push_back(body);
+// The surfaces of a wall's, solid's or body's layers: the shape grown (normals inward: a tank's walls lie
+// outside the fluid) or shrunk (outward: a solid's lie inside it) by each layer's offset. A solid thinner than
+// its layers gets as many as fit.
+std::vector<std::unique_ptr<Shape>> layerShapes(const Shape& shape, const WallLayout& layout, Normals normals) {
+    std::vector<std::unique_ptr<Shape>> out;
+    for (int l = 0; l < layout.layers; ++l) {
+        const double offset = layout.offset + l * layout.spacing;
+        std::unique_ptr<Shape> layer = shape.grown(normals == Normals::inward ? offset : -offset);
+        if (!layer) break;
+        out.push_back(std::move(layer));
     }
+    return out;
+}
+
+// A shape's boundary particles, in its layers, appended to the solid particles (body -1: a fixed wall or solid).
+void addSurface(const Shape& shape, const WallLayout& layout, Normals normals, const std::vector<std::string>& open,
+                int body, CaseState& s) {
+    for (const std::unique_ptr<Shape>& layer : layerShapes(shape, layout, normals))
+        for (const BoundaryParticle& q : layer->surface(layout.spacing, normals, open)) {
+            for (int d = 0; d < shape.dimension(); ++d) {
+                s.solidPosition[d].push_back(q.x[d]);
+                s.solidNormal[d].push_back(q.normal[d]);
+            }
+            s.solidBody.push_back(body);
+        }
+}
+
+// The layers of the case's boundary kind: system/sphSchemes's `boundary` (its table: boundaries/Boundaries.H);
+// a case without sphSchemes yet gets the default kind's.
+WallLayout readWallLayout(const std::string& caseDir, PhysicsParameters& p) {
+    if (std::ifstream(caseDir + "/system/sphSchemes")) readSchemes(caseDir, p);
+    return wallLayoutOf(p.boundary, p);
+}
+
+// The extent of a shape's layers: the shape itself, or its outermost layer for a tank's walls.
+Bounds layeredBounds(const Shape& shape, const WallLayout& layout, Normals normals) {
+    if (normals == Normals::outward || layout.layers == 0) return shape.bounds();
+    return shape.grown(layout.offset + (layout.layers - 1) * layout.spacing)->bounds();
 }
 
 } // namespace
@@ -85,7 +121,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
     CaseLayout layout;
     layout.path = caseDir + "/system/sphMakeCaseDict";
     const Dictionary dict = Dictionary::readFile(layout.path);
-    dict.checkKeys({"dimension", "dp", "hOverDp", "boundarySpacing", "domain", "fluid", "walls", "bodies"});
+    dict.checkKeys({"dimension", "dp", "hOverDp", "boundarySpacing", "domain", "fluid", "walls", "solids", "bodies"});
     PhysicsParameters& p = layout.parameters;
     const int dim = static_cast<int>(dict.integer("dimension"));
     if (dim != 2 && dim != 3) dict.fail("dimension", "expected 2 or 3, got " + std::to_string(dim));
@@ -106,6 +142,8 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
     }
     readFluidProperties(caseDir, p);
     p.mass = p.rho0 * std::pow(p.dp, dim);
+    layout.wallLayout = readWallLayout(caseDir, p);
+    p.solidSpacing = layout.wallLayout.spacing;
     const double g = p.gravityMagnitude();
     const std::array<double, 3> up = p.up();
 
@@ -152,8 +190,31 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
             std::unique_ptr<Shape> shape = readShape(w, dim, {"open"});
             if (!domain.contains(shape->bounds(), dim, 1e-12))
                 w.fail("max", "wall '" + name + "' lies (partly) outside the domain");
+            if (!domain.contains(layeredBounds(*shape, layout.wallLayout, Normals::inward), dim, 1e-12))
+                w.fail("max", "wall '" + name + "': its " + std::to_string(layout.wallLayout.layers) + " layers of " +
+                                  p.boundary + " boundary particles reach " +
+                                  std::to_string(layout.wallLayout.offset + (layout.wallLayout.layers - 1) * layout.wallLayout.spacing) +
+                                  " m beyond it, outside the domain: grow `domain`");
             std::vector<std::string> open = shape->openFaces(w);
             layout.walls.push_back({name, std::move(shape), std::move(open)});
+        }
+    }
+
+    if (dict.found("solids")) {
+        const Dictionary& solids = dict.subDict("solids");
+        for (const std::string& name : solids.keys()) {
+            const Dictionary& d = solids.subDict(name);
+            std::unique_ptr<Shape> shape = readShape(d, dim, {"open"});
+            if (!domain.contains(shape->bounds(), dim, 1e-12))
+                d.fail("max", "solid '" + name + "' lies (partly) outside the domain");
+            // A solid standing in the tank may touch its walls (rest on the floor), not cut through them.
+            for (const CaseLayout::Part& wall : layout.walls)
+                for (const BoundaryParticle& q : wall.shape->surface(p.dp, Normals::inward, wall.open))
+                    if (shape->contains(q.x, -1e-9 * p.dp))
+                        d.fail("type", "solid '" + name + "' cuts wall '" + wall.name + "' (at " + pointText(q.x, dim) +
+                                           "): a solid stands inside the tank; make the tank's shape the wall");
+            std::vector<std::string> open = shape->openFaces(d);
+            layout.solids.push_back({name, std::move(shape), std::move(open)});
         }
     }
     return layout;
@@ -179,14 +240,19 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
     const std::array<double, 3> up = p.up();
 
     // Fluid blocks on the lattice lo + (i + 1/2) dp over each block's bounds, hydrostatic from the block's top;
-    // fluid inside a body (or within dp/2 of its surface) is left out.
+    // fluid inside a body (or within dp/2 of its surface) is left out, and inside a solid (a lattice point dp/2
+    // from its surface stays: the fluid continues the solid's layers' lattice).
     const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
     for (const CaseLayout::Part& block : layout.fluid) {
         const FluidLattice lattice = fluidLattice(*block.shape, p.dp, up);
+        std::size_t inSolids = 0;
         for (const Point& x : lattice.points) {
             bool covered = false;
             for (const CaseLayout::Part& b : layout.bodies) covered = covered || b.shape->contains(x, 0.5 * p.dp);
-            if (covered) continue;
+            bool solid = false;
+            for (const CaseLayout::Part& b : layout.solids) solid = solid || b.shape->contains(x, 0.5 * p.dp * (1 - 1e-6));
+            inSolids += solid;
+            if (covered || solid) continue;
             for (int d = 0; d < dim; ++d) {
                 s.position[d].push_back(x[d]);
                 s.velocity[d].push_back(0.0);
@@ -199,6 +265,9 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
             }
             s.density.push_back(density);
         }
+        if (!lattice.points.empty() && inSolids == lattice.points.size())
+            throw FatalError(where(layout.path, layout.fluidLine) + "fluid block '" + block.name +
+                             "' lies wholly inside the solids");
     }
     // Still-water level and depth for the wall force scaling: the highest fluid top and the fluid's
     // vertical extent.
@@ -213,10 +282,12 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
     p.stillWaterDepth = p.stillWaterLevel - lowest;
     if (s.fluidCount() == 0) throw noFluid(layout, " (or covered by a body)");
 
-    for (const CaseLayout::Part& wall : layout.walls) addSurface(*wall.shape, p.solidSpacing, Normals::inward, wall.open, -1, s);
+    for (const CaseLayout::Part& wall : layout.walls) addSurface(*wall.shape, layout.wallLayout, Normals::inward, wall.open, -1, s);
+    for (const CaseLayout::Part& solid : layout.solids)
+        addSurface(*solid.shape, layout.wallLayout, Normals::outward, solid.open, -1, s);
     made.wallParticles = s.solidCount();
     for (std::size_t b = 0; b < layout.bodies.size(); ++b) {
-        addSurface(*layout.bodies[b].shape, p.solidSpacing, Normals::outward, layout.bodies[b].open, static_cast<int>(b), s);
+        addSurface(*layout.bodies[b].shape, layout.wallLayout, Normals::outward, layout.bodies[b].open, static_cast<int>(b), s);
         s.bodyHeight.push_back(p.bodies[b].initialHeight);
     }
     made.bodyParticles = s.solidCount() - made.wallParticles;
@@ -273,8 +344,16 @@ CaseEstimate estimateCase(const std::string& caseDir, double dpOverride) {
     }
     p.stillWaterDepth = p.stillWaterLevel - lowest;
     if (e.fluid == 0) throw noFluid(layout, "");
-    for (const CaseLayout::Part& wall : layout.walls) e.wallParticles += surfaceParticles(*wall.shape, p.solidSpacing, wall.open);
-    for (const CaseLayout::Part& body : layout.bodies) e.bodyParticles += surfaceParticles(*body.shape, p.solidSpacing, body.open);
+    // Each layer's surface.
+    auto layered = [&](const CaseLayout::Part& part, Normals normals) {
+        double count = 0;
+        for (const std::unique_ptr<Shape>& layer : layerShapes(*part.shape, layout.wallLayout, normals))
+            count += surfaceParticles(*layer, p.solidSpacing, part.open);
+        return count;
+    };
+    for (const CaseLayout::Part& wall : layout.walls) e.wallParticles += layered(wall, Normals::inward);
+    for (const CaseLayout::Part& solid : layout.solids) e.wallParticles += layered(solid, Normals::outward);
+    for (const CaseLayout::Part& body : layout.bodies) e.bodyParticles += layered(body, Normals::outward);
     return e;
 }
 

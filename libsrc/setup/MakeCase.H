@@ -1,13 +1,15 @@
 // sphMakeCase's work: the initial particles from system/sphMakeCaseDict. Fluid blocks are filled on a
-// lattice at spacing dp with hydrostatic density, walls and bodies get one layer of boundary particles
-// with normals (into the fluid for walls, out of the body for bodies), fluid overlapping a body is
-// removed, and the generated geometry goes to constant/particleProperties. The dictionary is read and
+// lattice at spacing dp with hydrostatic density; walls (a tank), solids (obstacles standing in the fluid) and
+// bodies get the layers of boundary particles the case's boundary kind asks for (system/sphSchemes; one layer on
+// the surface for the repulsive walls, layers into the solid for dummy particles), with normals into the fluid
+// (inward for walls, outward for solids and bodies); fluid within dp/2 of a solid or body is left out, and the generated geometry goes to constant/particleProperties. The dictionary is read and
 // checked once (readCaseLayout); filling it (makeCase) and counting it without filling (estimateCase,
 // for sphCheckCase) start from there.
 #pragma once
 #include <memory>
 #include <string>
 #include <vector>
+#include "boundaries/WallLayout.H"
 #include "caseio/CaseState.H"
 #include "setup/Shape.H"
 #include "solver/Parameters.H"
@@ -24,7 +26,8 @@ struct CaseLayout {
         std::vector<std::string> open;   // walls and bodies: the faces without particles
     };
     PhysicsParameters parameters;
-    std::vector<Part> fluid, walls, bodies;
+    WallLayout wallLayout;   // the boundary kind's layers (parameters.solidSpacing is their spacing)
+    std::vector<Part> fluid, walls, solids, bodies;
     std::string path;    // the dictionary, for messages
     int fluidLine = 0;   // where its `fluid` sub-dictionary opens
 };
@@ -35,7 +38,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride);
 struct MadeCase {
     CaseState state;
     PhysicsParameters parameters;
-    std::size_t wallParticles = 0, bodyParticles = 0;
+    std::size_t wallParticles = 0, bodyParticles = 0;   // wallParticles: the walls' and the solids'
 };
 
 // Builds the particles (dpOverride > 0 replaces the dictionary's dp). Throws FatalError on bad input.

@@ -51,6 +51,12 @@ public:
                    sizeof(Real) + 5 * sizeof(int);
     }
 
+    // Per boundary particle: position and normal, and the extrapolated rho, p, c and u of a boundary kind that
+    // carries pressure.
+    static constexpr std::size_t bytesPerBoundaryParticle() {
+        return (2 * Dim + (S::Boundary::carriesPressure ? 3 + Dim : 0)) * sizeof(Real);
+    }
+
     std::vector<int> particlesBehindWalls() const override {
         std::vector<int> flags, ids, found;
         B::download(behindWall_, flags);
@@ -153,7 +159,8 @@ public:
         const Real* earlierGuard = words_.data() + guardWord(parity ^ 1);
         B::zero(words_, parity ? 0 : 2, 4);   // this step's maxima and guard word, next to each other
         sortFluid(earlierGuard);
-        B::max2Into(n_, thenReduce(unlessFailed(rates(bodyHeight_), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+        const SolidView<Real, Dim> solids = solidsAt(bodyHeight_);
+        B::max2Into(n_, thenReduce(unlessFailed(rates(solids), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
                     words_.data() + maximaWord);
         Real words[wordCount];
         B::read(words_, words);
@@ -188,7 +195,7 @@ public:
         });
         // The midpoint rates' kernel is the first rates' (one rates kernel per scheme, for a block reduction's
         // cost); its maxima, into the words already read, are not wanted.
-        B::max2Into(n_, thenReduce(unlessFailed(rates(midHeight), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+        B::max2Into(n_, thenReduce(unlessFailed(rates(solidsAt(midHeight)), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
                     words_.data() + maximaWord);
         GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
                                     Real(params_.rho0 * (1 + params_.densityBand)), decomposed_};
@@ -260,12 +267,12 @@ public:
     std::size_t deviceBytes() const override {
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
-                            behindWall_.bytes() +
-                            solidCellStart_.bytes();
+                            behindWall_.bytes() + solidCellStart_.bytes() + wallRho_.bytes() + wallP_.bytes() +
+                            wallC_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
                      xLow_[d].bytes() + xLow0_[d].bytes() +
-                     solidX_[d].bytes() + solidNormal_[d].bytes();
+                     solidX_[d].bytes() + solidNormal_[d].bytes() + wallU_[d].bytes();
         return bytes + sortScratch_.bytes() + words_.bytes();
     }
 
@@ -273,7 +280,7 @@ public:
     // engine: sphCheckCase's memory figure. The same arrays; a moving body's grid (the cells around it) is left out.
     static double bytesFor(const PhysicsParameters& p, double fluid, double solid) {
         const double fluidCells = gridCells(p, p.cellsPerSupport), wallCells = gridCells(p, 1);
-        return fluid * bytesPerFluidParticle() + solid * 2 * Dim * sizeof(Real) +
+        return fluid * bytesPerFluidParticle() + solid * bytesPerBoundaryParticle() +
                (fluidCells + 1 + wallCells + 1) * sizeof(int) + B::SortScratch::bytesFor(fluid, fluidCells) +
                wordCount * sizeof(Real);
     }
@@ -315,18 +322,37 @@ private:
         });
     }
 
-    // The rates functor with the bodies at these heights.
-    EvaluateRates<Real, Dim, S> rates(const std::vector<double>& heights) {
+    // The boundary particles with the bodies at these heights; a boundary kind that carries pressure gets its
+    // wall particles' state from the fluid as it is now (boundaries/DummyWall.H), one launch per group.
+    SolidView<Real, Dim> solidsAt(const std::vector<double>& heights) {
         SolidView<Real, Dim> s = solidView_;
+        Vec<Real, Dim> acceleration[maxSolidGroups] = {};
         for (std::size_t b = 0; b < heights.size(); ++b) {
-            const double shift = heights[b] - params_.bodies[b].initialHeight;
-            const double speed = params_.bodies[b].heightRate(heights[b]);
+            const BodyMotion& m = params_.bodies[b];
+            const double shift = heights[b] - m.initialHeight;
+            const double speed = m.heightRate(heights[b]);
+            // d2Y/dt2 = (dV/dY) V, the derivative by central differences (the law is smooth where it moves).
+            const double dy = 1e-6 * m.depth;
+            const double rise = (m.heightRate(heights[b] + dy) - m.heightRate(heights[b] - dy)) / (2 * dy) * speed;
             for (int d = 0; d < Dim; ++d) {
                 s.group[b + 1].displacement[d] = Real(shift * up_[d]);
                 s.group[b + 1].velocity[d] = Real(speed * up_[d]);
+                acceleration[b + 1][d] = Real(rise * up_[d]);
             }
         }
-        return EvaluateRates<Real, Dim, S>{view(), grid_, cellStart_.data(), s, pair_, wall_,
+        if constexpr (S::Boundary::carriesPressure) {
+            using Extrapolation = typename S::Boundary::template Extrapolation<typename S::Kernel>;
+            for (int g = 0; g < s.groups; ++g)
+                if (groupCount_[g] > 0)
+                    B::forEach(groupCount_[g], Extrapolation{view(), grid_, cellStart_.data(), s, s.group[g],
+                                                             gravity_ - acceleration[g], groupFirst_[g], pair_.kernel,
+                                                             eos_, wall_});
+        }
+        return s;
+    }
+
+    EvaluateRates<Real, Dim, S> rates(const SolidView<Real, Dim>& solids) {
+        return EvaluateRates<Real, Dim, S>{view(), grid_, cellStart_.data(), solids, pair_, wall_,
                                            Real(params_.supportRadius() * params_.supportRadius()), gravity_,
                                            params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
                                            params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows};
@@ -373,6 +399,8 @@ private:
                 solidHost_.solidId.push_back(s.solidId[k]);
             }
             groupOffsets_[group] = static_cast<int>(groupCellStart.size());
+            groupFirst_[group] = offset;
+            groupCount_[group] = static_cast<int>(members.size());
             for (int c = 0; c <= cells; ++c) groupCellStart.push_back(offset + start.data()[c]);
             view.group[group].grid = grid;
             view.group[group].displacement = Vec<Real, Dim>::zero();
@@ -385,6 +413,17 @@ private:
             view.normal[d] = solidNormal_[d].data();
         }
         B::upload(solidCellStart_, groupCellStart);
+        if constexpr (S::Boundary::carriesPressure) {
+            const int solids = static_cast<int>(solidHost_.solidBody.size());
+            for (Array<Real>* a : {&wallRho_, &wallP_, &wallC_}) a->resize(solids);
+            view.wallRho = wallRho_.data();
+            view.wallP = wallP_.data();
+            view.wallC = wallC_.data();
+            for (int d = 0; d < Dim; ++d) {
+                wallU_[d].resize(solids);
+                view.wallU[d] = wallU_[d].data();
+            }
+        }
         for (int group = 0; group < groups; ++group) view.group[group].cellStart = solidCellStart_.data() + groupOffsets_[group];
         solidView_ = view;
     }
@@ -450,6 +489,8 @@ private:
     Array<Real> solidX_[Dim], solidNormal_[Dim];
     Array<int> solidCellStart_;
     int groupOffsets_[maxSolidGroups] = {};
+    int groupFirst_[maxSolidGroups] = {}, groupCount_[maxSolidGroups] = {};   // each group's boundary particles
+    Array<Real> wallRho_, wallP_, wallC_, wallU_[Dim];   // a boundary kind that carries pressure: their state
     SolidView<Real, Dim> solidView_{};
     CaseState solidHost_;
 };

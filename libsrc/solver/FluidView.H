@@ -74,6 +74,12 @@ template <class Real, int Dim>
 struct SolidView {
     const Real* x[Dim];
     const Real* normal[Dim];
+    // A boundary kind that carries pressure (boundaries/DummyWall.H): each boundary particle's extrapolated
+    // density, pressure, sound speed and velocity, written before each evaluation; null otherwise.
+    Real* wallRho;
+    Real* wallP;
+    Real* wallC;
+    Real* wallU[Dim];
     int groups;
     SolidGroupView<Real, Dim> group[maxSolidGroups];
 };

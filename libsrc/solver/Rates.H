@@ -90,8 +90,7 @@ struct EvaluateRates {
             group.grid.coords(xg, cg);
             group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
                 for (int k = begin; k < end; ++k)
-                    behind |= wall.accumulate(xg - load<Real, Dim>(s.x, k), load<Real, Dim>(s.normal, k), ug, depthEps,
-                                              acceleration);
+                    behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, acceleration);
             });
         }
 

@@ -1,0 +1,147 @@
+// Dummy-particle walls after Adami, Hu & Adams (2012, J. Comput. Phys. 231, 7057): fixed wall particles in
+// as many layers as the kernel support needs, one fluid spacing apart, which take part in the fluid's
+// continuity and momentum equations as neighbours. Before each evaluation of the rates every wall particle w
+// gets its pressure from the fluid around it (Adami Eq. 27), with the hydrostatic and the wall's acceleration
+// terms,
+//   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
+// its density from the equation of state's inverse at p_w (so that its pressure term is the fluid's, Tait), and
+// a velocity for the pair's viscosity: no slip  u~_w = 2 u_wall - u_f (the Shepard average u_f of the fluid's,
+// Adami Eq. 22-23), free slip  u~_w = u_f mirrored across the wall (its normal part, relative to the wall,
+// reversed). The pair is the fluid pair of interactions/FluidPair.H with the wall particle's (rho, p, c, u~)
+// and the fluid's mass, as DualSPHysics treats its boundary particles (DBC, mDBC); density diffusion is a
+// fluid-fluid term and is left out. A wall particle with no fluid in its support, or whose extrapolated
+// pressure is below the background pressure, keeps that background (rho0): a wall that sucks the fluid in
+// at a free surface makes it stick (Adami's walls are clamped the same way in most codes; mDBC clamps the
+// density at rho0).
+// Chosen over mDBC (English et al. 2022) because its extrapolation is a Shepard sum at the wall particle itself:
+// mDBC needs a ghost node mirrored into the fluid per wall particle (stored geometry) and a first-order
+// corrected interpolation there (a (Dim+1)^2 matrix inverted per wall particle per evaluation); NOTES.
+// sphSchemes: `boundary dummy; dummyCoeffs { slip noSlip|freeSlip; }` (free slip by default: the tutorials'
+// viscosity is the artificial one, an inviscid model).
+#pragma once
+#include <cmath>
+#include "core/Math.H"
+#include "core/Vec.H"
+#include "dictionary/Dictionary.H"
+#include "eos/Tait.H"
+#include "grid/CellGrid.H"
+#include "solver/FluidView.H"
+#include "boundaries/WallLayout.H"
+#include "solver/Parameters.H"
+
+namespace sph {
+
+template <class Real, int Dim>
+struct DummyWall {
+    static constexpr const char* name = "dummy";
+    static constexpr const char* coeffsName = "dummyCoeffs";
+    static constexpr bool coeffsRequired = false;
+    // The engine keeps each wall particle's extrapolated state (SolidView's wall arrays) and runs Extrapolation
+    // before each evaluation of the rates.
+    static constexpr bool carriesPressure = true;
+
+    bool noSlip;
+    Real support2;
+    Real lateral2;   // Dim (dp/2)^2: a fluid particle behind a wall particle within this of its normal line
+
+    static bool noSlipOf(const PhysicsParameters& p) { return p.boundaryCoeffs.word("slip", "freeSlip") == "noSlip"; }
+
+    DummyWall() = default;
+    explicit DummyWall(const PhysicsParameters& p)
+        : noSlip(noSlipOf(p)), support2(Real(p.supportRadius() * p.supportRadius())),
+          lateral2(Real(0.25 * Dim * p.dp * p.dp)) {}
+    static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) {
+        coeffs.checkKeys({"slip"});
+        if (coeffs.found("slip")) c.words["slip"] = coeffs.word("slip", {"noSlip", "freeSlip"});
+    }
+
+    // The layers sphMakeCase makes (setup/MakeCase.C): enough that a fluid particle dp/2 from the wall has the
+    // whole support filled, at the fluid's spacing, the first dp/2 behind the wall's surface (the fluid lattice
+    // continued through the wall).
+    static WallLayout layout(const PhysicsParameters& p) {
+        return {static_cast<int>(std::ceil(p.supportRadius() / p.dp - 0.5 - 1e-9)), p.dp, 0.5 * p.dp};
+    }
+
+    SPH_HD SPH_INLINE Real depthFactor(const Vec<Real, Dim>&) const { return Real(0); }
+
+    // The wall particle k's state, from its fluid neighbours, with the group's (the fixed walls', or one body's)
+    // displacement, velocity and acceleration. One thread per wall particle of the group (first .. first + n).
+    template <class Kernel>
+    struct Extrapolation {
+        FluidView<Real, Dim> f;
+        CellGrid<Real, Dim> grid;
+        const int* cellStart;
+        SolidView<Real, Dim> s;
+        SolidGroupView<Real, Dim> group;
+        Vec<Real, Dim> gravity;   // minus the group's acceleration
+        int first;
+        Kernel kernel;
+        Tait<Real> eos;
+        DummyWall wall;
+
+        SPH_HD void operator()(int index) const {
+            const int k = first + index;
+            const Vec<Real, Dim> xw = load<Real, Dim>(s.x, k) + group.displacement;
+            Real sumW = Real(0), sumPW = Real(0);
+            Vec<Real, Dim> sumRhoRW = Vec<Real, Dim>::zero(), sumUW = Vec<Real, Dim>::zero();
+            int c[Dim];
+            grid.coords(xw, c);
+            grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
+                for (int j = begin; j < end; ++j) {
+                    const Packed4<Real> xRho = loadRecord(f.xRho, j);
+                    const Vec<Real, Dim> r = xw - vectorPart<Real, Dim>(xRho);
+                    const Real r2 = dot(r, r);
+                    if (r2 >= wall.support2) continue;
+                    const Real W = kernel.value(msqrt(r2));
+                    const Packed4<Real> uP = loadRecord(f.uP, j);
+                    sumW += W;
+                    sumPW += uP.v[3] * W;
+                    sumRhoRW += (xRho.v[3] * W) * r;
+                    sumUW += W * vectorPart<Real, Dim>(uP);
+                }
+            });
+            Real p = eos.chi;
+            Vec<Real, Dim> u = group.velocity;
+            if (sumW > Real(0)) {
+                p = mmax((sumPW + dot(gravity, sumRhoRW)) / sumW, eos.chi);
+                const Vec<Real, Dim> uf = (Real(1) / sumW) * sumUW;
+                if (wall.noSlip) {
+                    u = Real(2) * group.velocity - uf;
+                } else {
+                    const Vec<Real, Dim> n = load<Real, Dim>(s.normal, k);
+                    u = uf - (Real(2) * dot(uf - group.velocity, n)) * n;
+                }
+            }
+            const Real rho = eos.density(p);
+            s.wallRho[k] = rho;
+            s.wallP[k] = p;
+            s.wallC[k] = eos.soundSpeed(rho);
+            store<Real, Dim>(s.wallU, k, u);
+        }
+    };
+
+    // The wall particle k as the fluid particle pi's neighbour (pi at xg in the group's frame): the fluid pair's
+    // terms without density diffusion. Returns true when pi is behind the wall particle: on its far side
+    // (against its normal) and within sqrt(Dim) dp/2 of its normal line (the half-diagonal of a lattice cell, so
+    // that no point behind the first layer slips between its particles), i.e. past the first layer's centres.
+    template <class Pair, class Particle>
+    SPH_HD SPH_INLINE bool interact(const Pair& pair, const Particle& pi, const Vec<Real, Dim>& xg, const Vec<Real, Dim>&,
+                                    const SolidView<Real, Dim>& s, int k, Real, Real& densitySum,
+                                    Vec<Real, Dim>& acceleration) const {
+        const Vec<Real, Dim> rij = xg - load<Real, Dim>(s.x, k);
+        const Real r2 = dot(rij, rij);
+        if (r2 >= support2) return false;
+        Particle pw;
+        pw.x = pi.x - rij;
+        pw.u = load<Real, Dim>(s.wallU, k);
+        pw.rho = s.wallRho[k];
+        pw.p = s.wallP[k];
+        pw.c = s.wallC[k];
+        Real noDiffusion = Real(0);
+        pair.template accumulate<false>(pi, pw, rij, r2, densitySum, noDiffusion, acceleration);
+        const Real psi = dot(rij, load<Real, Dim>(s.normal, k));
+        return psi < Real(0) && r2 - psi * psi < lateral2;
+    }
+};
+
+} // namespace sph
