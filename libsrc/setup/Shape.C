@@ -20,11 +20,12 @@ Bounds readBounds(const Dictionary& dict, int dim) {
 }
 
 std::unique_ptr<Shape> Shape::New(const Dictionary& dict, int dim) {
-    return ShapeTable::select(dict, "type").make(dict, dim);
+    std::unique_ptr<Shape> shape = ShapeTable::select(dict, "type").make(dict, dim);
+    return dict.found("transform") ? transformed(std::move(shape), dict.subDict("transform")) : std::move(shape);
 }
 
 std::vector<std::string> Shape::keywords(const Dictionary& dict) {
-    std::vector<std::string> keys{"type"};
+    std::vector<std::string> keys{"type", "transform"};
     const std::vector<std::string>& own = ShapeTable::select(dict, "type").keys;
     keys.insert(keys.end(), own.begin(), own.end());
     return keys;

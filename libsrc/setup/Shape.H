@@ -43,9 +43,9 @@ public:
     virtual ~Shape() = default;
 
     // The shape a dictionary's `type` names (an error names the file, the line and the valid types),
-    // read from the dictionary's keywords by the shape itself.
+    // read from the dictionary's keywords by the shape itself, under its optional `transform`.
     static std::unique_ptr<Shape> New(const Dictionary& dict, int dim);
-    // `type` and the keywords of the shape it names: the part of the dictionary's checkKeys that is
+    // `type`, `transform` and the keywords of the shape it names: the part of the dictionary's checkKeys that is
     // the shape's.
     static std::vector<std::string> keywords(const Dictionary& dict);
 
@@ -70,6 +70,10 @@ public:
 protected:
     int dim_;
 };
+
+// `shape` under a `transform` sub-dictionary (scale, rotate, translate; setup/Transform.C), which
+// Shape::New applies to every shape whose dictionary has one.
+std::unique_ptr<Shape> transformed(std::unique_ptr<Shape> shape, const Dictionary& transform);
 
 // The table shapes register in: a maker from the dictionary and the dimension.
 using ShapeMaker = std::unique_ptr<Shape> (*)(const Dictionary& dict, int dim);

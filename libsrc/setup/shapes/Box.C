@@ -1,8 +1,6 @@
 // The axis-aligned box: `type box; min (...); max (...);`, faces xMin xMax yMin yMax (zMin zMax in 3D).
 #include <algorithm>
-#include <cmath>
-#include <map>
-#include "setup/Shape.H"
+#include "setup/Geometry.H"
 
 namespace sph {
 
@@ -30,43 +28,12 @@ public:
         return std::vector<std::string>(faceNames, faceNames + 2 * dim_);
     }
 
-    // Each closed face on the lattice lo + (hi - lo) i / n, n the nearest whole number of spacings;
-    // one particle per lattice point, so edges and corners shared by faces get the normalised sum of
-    // the faces' normals.
     std::vector<BoundaryParticle> surface(double db, Normals normals,
                                           const std::vector<std::string>& open) const override {
-        const double sign = normals == Normals::inward ? 1.0 : -1.0;
-        int n[3] = {0, 0, 0};
-        for (int d = 0; d < dim_; ++d)
-            n[d] = std::max(1, static_cast<int>(std::lround((box_.hi[d] - box_.lo[d]) / db)));
-        std::map<std::array<int, 3>, Point> points;  // lattice point -> summed normal
-        for (int face = 0; face < 2 * dim_; ++face) {
-            if (std::find(open.begin(), open.end(), faceNames[face]) != open.end()) continue;
-            const int axis = face / 2, side = face % 2;
-            const int a = (axis + 1) % dim_, b = dim_ == 3 ? (axis + 2) % 3 : a;
-            for (int i = 0; i <= n[a]; ++i)
-                for (int j = 0; j <= (dim_ == 3 ? n[b] : 0); ++j) {
-                    std::array<int, 3> idx{0, 0, 0};
-                    idx[axis] = side ? n[axis] : 0;
-                    idx[a] = i;
-                    if (dim_ == 3) idx[b] = j;
-                    points.try_emplace(idx, Point{0, 0, 0}).first->second[axis] += sign * (side ? -1.0 : 1.0);
-                }
-        }
-        std::vector<BoundaryParticle> out;
-        out.reserve(points.size());
-        for (const auto& [idx, normal] : points) {
-            double len = 0;
-            for (int d = 0; d < dim_; ++d) len += normal[d] * normal[d];
-            len = std::sqrt(len);
-            BoundaryParticle p{{0, 0, 0}, {0, 0, 0}};
-            for (int d = 0; d < dim_; ++d) {
-                p.x[d] = box_.lo[d] + (box_.hi[d] - box_.lo[d]) * idx[d] / n[d];
-                p.normal[d] = normal[d] / len;
-            }
-            out.push_back(p);
-        }
-        return out;
+        std::array<bool, 6> closed{};
+        for (int face = 0; face < 6; ++face)
+            closed[face] = std::find(open.begin(), open.end(), faceNames[face]) == open.end();
+        return boxSurface(box_, dim_, db, normals, closed);
     }
 
 private:
