@@ -2,6 +2,7 @@
 // than one shape uses: the lattice on a box's faces (box, 2D cylinder) and points around a circle
 // (cylinder, sphere).
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>

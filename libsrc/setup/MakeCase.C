@@ -31,6 +31,9 @@ std::string pointText(const Point& x, int dim) {
     return out + ")";
 }
 
+// The keyword a message about a shape's extent names: the box's own `key` (min or max), else its `type`.
+std::string extentKey(const Dictionary& dict, const std::string& key) { return dict.found(key) ? key : "type"; }
+
 // What the hydrostatic pressure and a body's depth are measured along: the height against gravity.
 double heightAlong(const std::array<double, 3>& up, const Point& x) {
     return x[0] * up[0] + x[1] * up[1] + x[2] * up[2];
@@ -153,7 +156,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
             const Dictionary& b = bodies.subDict(name);
             std::unique_ptr<Shape> shape = readShape(b, dim, {"open", "motion", "A", "depth", "bottom", "clearance"});
             if (!domain.contains(shape->bounds(), dim, 0))
-                b.fail("min", "body '" + name + "' reaches outside the domain");
+                b.fail(extentKey(b, "min"), "body '" + name + "' reaches outside the domain");
             BodyMotion m;
             m.name = name;
             m.law = b.word("motion", {"scottRussell"});
@@ -165,7 +168,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
             m.gravity = g;
             m.initialHeight = heightAlong(up, shape->bounds().lo) - m.bottom;
             if (!(m.initialHeight > 0 && m.initialHeight < m.depth))
-                b.fail("min", "the body's bottom must start below the still-water level (0 < Y < depth), got Y = " +
+                b.fail(extentKey(b, "min"), "the body's bottom must start below the still-water level (0 < Y < depth), got Y = " +
                                   std::to_string(m.initialHeight));
             p.bodies.push_back(m);
             std::vector<std::string> open = shape->openFaces(b);
@@ -179,7 +182,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
         const Dictionary& f = fluid.subDict(name);
         std::unique_ptr<Shape> shape = readShape(f, dim, {});
         if (!domain.contains(shape->bounds(), dim, 1e-12))
-            f.fail("max", "fluid block '" + name + "' lies (partly) outside the domain");
+            f.fail(extentKey(f, "max"), "fluid block '" + name + "' lies (partly) outside the domain");
         layout.fluid.push_back({name, std::move(shape), {}});
     }
 
@@ -189,9 +192,9 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
             const Dictionary& w = walls.subDict(name);
             std::unique_ptr<Shape> shape = readShape(w, dim, {"open"});
             if (!domain.contains(shape->bounds(), dim, 1e-12))
-                w.fail("max", "wall '" + name + "' lies (partly) outside the domain");
+                w.fail(extentKey(w, "max"), "wall '" + name + "' lies (partly) outside the domain");
             if (!domain.contains(layeredBounds(*shape, layout.wallLayout, Normals::inward), dim, 1e-12))
-                w.fail("max", "wall '" + name + "': its " + std::to_string(layout.wallLayout.layers) + " layers of " +
+                w.fail(extentKey(w, "max"), "wall '" + name + "': its " + std::to_string(layout.wallLayout.layers) + " layers of " +
                                   p.boundary + " boundary particles reach " +
                                   std::to_string(layout.wallLayout.offset + (layout.wallLayout.layers - 1) * layout.wallLayout.spacing) +
                                   " m beyond it, outside the domain: grow `domain`");
@@ -206,7 +209,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
             const Dictionary& d = solids.subDict(name);
             std::unique_ptr<Shape> shape = readShape(d, dim, {"open"});
             if (!domain.contains(shape->bounds(), dim, 1e-12))
-                d.fail("max", "solid '" + name + "' lies (partly) outside the domain");
+                d.fail(extentKey(d, "max"), "solid '" + name + "' lies (partly) outside the domain");
             // A solid standing in the tank may touch its walls (rest on the floor), not cut through them.
             for (const CaseLayout::Part& wall : layout.walls)
                 for (const BoundaryParticle& q : wall.shape->surface(p.dp, Normals::inward, wall.open))

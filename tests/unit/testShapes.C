@@ -542,6 +542,14 @@ TEST(Shapes, BadShapeInputNamesFileLineAndKeyword) {
     expectAt(errorOf([] { shape("type sphere; centre (0 0); radius 1;\ntransform { shift (1 0); }\n", 2); }), file, 2,
              "shift");
 
+    // A shape outside the domain, or one too small for a lattice point: the block's `type` named.
+    const std::string outside = errorOf([] { fluidCount(3, "type sphere; centre (1.9 0 0); radius 0.3;", 0.05); });
+    EXPECT_TRUE(mentions(outside, "sphMakeCaseDict:") && mentions(outside, "keyword 'type'") &&
+                mentions(outside, "outside the domain"))
+        << outside;
+    const std::string empty = errorOf([] { fluidCount(3, "type sphere; centre (0.51 0.52 0.53); radius 0.001;", 0.05); });
+    EXPECT_TRUE(mentions(empty, "sphMakeCaseDict:") && mentions(empty, "no fluid particles")) << empty;
+
     StlCase c;
     const std::string path = c.dictPath();
     expectAt(errorOf([&] { Shape::New(Dictionary::parse("type stl;\nfile missing.stl;\n", path), 3); }), path, 2,

@@ -48,7 +48,7 @@ TriangleMesh readStl(const Dictionary& dict) {
 
 class Stl : public Shape {
 public:
-    Stl(TriangleMesh mesh) : Shape(3), mesh_(std::move(mesh)) {}
+    explicit Stl(TriangleMesh mesh) : Shape(3), mesh_(std::move(mesh)) {}
 
     Bounds bounds() const override { return mesh_.bounds(); }
     bool contains(const Point& x, double margin) const override {
