@@ -10,6 +10,8 @@
 
 namespace sph {
 
+constexpr double pi = 3.14159265358979323846;
+
 inline Point operator+(const Point& a, const Point& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Point operator-(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Point operator*(double s, const Point& a) { return {s * a[0], s * a[1], s * a[2]}; }
@@ -34,7 +36,7 @@ std::vector<BoundaryParticle> boxSurface(const Bounds& box, int dim, double db, 
 
 // The number of points at spacing db around a circle of radius r (at least `fewest`).
 inline int pointsAround(double r, double db, int fewest) {
-    return std::max(fewest, static_cast<int>(std::lround(2 * M_PI * r / db)));
+    return std::max(fewest, static_cast<int>(std::lround(2 * pi * r / db)));
 }
 
 } // namespace sph

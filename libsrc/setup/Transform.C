@@ -47,7 +47,7 @@ void readRotation(const Dictionary& dict, int dim, double R[3][3]) {
         dict.fail("rotate", expected);
     Point axis{0, 0, 0};
     for (int d = 0; d < 3; ++d) axis[d] = number(value[0].items[0].items[d], dict);
-    const double angle = number(value[0].items[1], dict) * M_PI / 180;
+    const double angle = number(value[0].items[1], dict) * pi / 180;
     if (!(norm(axis) > 0)) dict.fail("rotate", "the axis has no direction");
     axis = unit(axis);
     if (dim == 2 && (axis[0] != 0 || axis[1] != 0)) dict.fail("rotate", "in 2D the axis must be along z, (0 0 1)");

@@ -329,7 +329,7 @@ void expectNormalsOnSurfaceAndTheWayAsked(const Shape& s, double db, const std::
     }
 }
 
-const double pi = M_PI;
+const double pi = 3.14159265358979323846;
 
 } // namespace
 

@@ -82,7 +82,7 @@ private:
         std::vector<BoundaryParticle> out;
         auto ring = [&](double t, double rho, int n, double radial, double along) {
             for (int i = 0; i < n; ++i) {
-                const double phi = 2 * M_PI * i / n;
+                const double phi = 2 * pi * i / n;
                 const Point across = std::cos(phi) * u_ + std::sin(phi) * v_;
                 out.push_back({p1_ + t * axis_ + rho * across, sign * unit(radial * across + along * axis_)});
             }

@@ -35,15 +35,15 @@ public:
         auto add = [&](const Point& radial) { out.push_back({c_ + r_ * radial, sign * radial}); };
         if (dim_ == 2) {
             const int n = pointsAround(r_, db, 3);
-            for (int i = 0; i < n; ++i) add({std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0});
+            for (int i = 0; i < n; ++i) add({std::cos(2 * pi * i / n), std::sin(2 * pi * i / n), 0});
             return out;
         }
-        const int rings = std::max(1, static_cast<int>(std::lround(M_PI * r_ / db)));
+        const int rings = std::max(1, static_cast<int>(std::lround(pi * r_ / db)));
         for (int i = 0; i < rings; ++i) {
-            const double theta = M_PI * (i + 0.5) / rings;
+            const double theta = pi * (i + 0.5) / rings;
             const int n = pointsAround(r_ * std::sin(theta), db, 1);
             for (int k = 0; k < n; ++k) {
-                const double phi = 2 * M_PI * (k + 0.5 * (i % 2)) / n;   // alternate rings staggered
+                const double phi = 2 * pi * (k + 0.5 * (i % 2)) / n;   // alternate rings staggered
                 add({std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
             }
         }
