@@ -38,7 +38,8 @@ private:
     }
     static std::uint64_t key(const std::array<long long, 3>& c) {
         const std::uint64_t mask = (1u << 21) - 1;
-        return ((std::uint64_t(c[0]) & mask) << 42) | ((std::uint64_t(c[1]) & mask) << 21) | (std::uint64_t(c[2]) & mask);
+        return ((std::uint64_t(c[0]) & mask) << 42) | ((std::uint64_t(c[1]) & mask) << 21) |
+               (std::uint64_t(c[2]) & mask);
     }
     const std::vector<BoundaryParticle>& points_;
     double cell_;

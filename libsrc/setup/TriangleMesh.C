@@ -93,8 +93,12 @@ std::string TriangleMesh::defect() const {
         ++*tally;
     }
     if (open) return "not closed: " + std::to_string(open) + " open edge(s), e.g. " + example[0];
-    if (crowded) return "not a solid's surface: " + std::to_string(crowded) + " edge(s) shared by more than two triangles, e.g. " + example[1];
-    if (flipped) return "triangles oriented against their neighbours at " + std::to_string(flipped) + " edge(s), e.g. " + example[2];
+    if (crowded)
+        return "not a solid's surface: " + std::to_string(crowded) +
+               " edge(s) shared by more than two triangles, e.g. " + example[1];
+    if (flipped)
+        return "triangles oriented against their neighbours at " + std::to_string(flipped) + " edge(s), e.g. " +
+               example[2];
     const double vol = volume();
     if (!(vol > 0))
         return "inverted surface: the signed volume is " + std::to_string(vol) +
@@ -155,7 +159,8 @@ void TriangleMesh::buildGrid() {
 bool TriangleMesh::crossesRay(int t, const Point& x, int& orientation) const {
     const auto& f = t_[t];
     double w[3];
-    const int s0 = side(v_, f[1], f[2], x, w[0]), s1 = side(v_, f[2], f[0], x, w[1]), s2 = side(v_, f[0], f[1], x, w[2]);
+    const int s0 = side(v_, f[1], f[2], x, w[0]), s1 = side(v_, f[2], f[0], x, w[1]),
+              s2 = side(v_, f[0], f[1], x, w[2]);
     if (s0 != s1 || s1 != s2) return false;
     const double sum = w[0] + w[1] + w[2];
     if (sum == 0) return false;

@@ -374,8 +374,10 @@ TEST(Shapes, CylinderAndSphereSurfacesCoverTheirAreas) {
 }
 
 TEST(Shapes, CylinderAndSphereNormalsAreUnitAndPointTheWayAsked) {
-    expectNormalsOnSurfaceAndTheWayAsked(*shape("type cylinder; point1 (0.2 0.3); point2 (0.5 0.7); radius 0.3;", 2), 0.05, "2D cylinder");
-    expectNormalsOnSurfaceAndTheWayAsked(*shape("type cylinder; point1 (0 0 0); point2 (0.3 0.2 0.4); radius 0.25;", 3), 0.05, "cylinder");
+    expectNormalsOnSurfaceAndTheWayAsked(*shape("type cylinder; point1 (0.2 0.3); point2 (0.5 0.7); radius 0.3;", 2),
+                                         0.05, "2D cylinder");
+    expectNormalsOnSurfaceAndTheWayAsked(
+        *shape("type cylinder; point1 (0 0 0); point2 (0.3 0.2 0.4); radius 0.25;", 3), 0.05, "cylinder");
     expectNormalsOnSurfaceAndTheWayAsked(*shape("type sphere; centre (0.1 0.2); radius 0.3;", 2), 0.05, "circle");
     expectNormalsOnSurfaceAndTheWayAsked(*shape("type sphere; centre (0.1 0.2 0.3); radius 0.3;", 3), 0.05, "sphere");
 }
@@ -419,15 +421,19 @@ TEST(Shapes, StlCubeAndIcosphereReadAsciiAndBinary) {
             EXPECT_NEAR(cubeShape->bounds().hi[d], 0.5, 1e-7);
         }
         const double db = 0.01;
-        EXPECT_NEAR(cubeShape->surface(db, Normals::outward, {}).size(), areaOf(box) / (db * db), 0.01 * areaOf(box) / (db * db));
-        EXPECT_NEAR(ballShape->surface(db, Normals::outward, {}).size(), 4 * pi * 0.09 / (db * db), 0.01 * 4 * pi * 0.09 / (db * db));
-        EXPECT_NEAR(ballShape->surface(db, Normals::outward, {}).size(), areaOf(ball) / (db * db), 0.01 * areaOf(ball) / (db * db));
+        const double cubeArea = areaOf(box) / (db * db), ballArea = areaOf(ball) / (db * db);
+        const double sphereArea = 4 * pi * 0.3 * 0.3 / (db * db);
+        EXPECT_NEAR(cubeShape->surface(db, Normals::outward, {}).size(), cubeArea, 0.01 * cubeArea);
+        EXPECT_NEAR(ballShape->surface(db, Normals::outward, {}).size(), sphereArea, 0.01 * sphereArea);
+        EXPECT_NEAR(ballShape->surface(db, Normals::outward, {}).size(), ballArea, 0.01 * ballArea);
         // No holes: the box's and the sphere's own surfaces, finely sampled, within 1.1 db of a particle (the
         // even spread of sample elimination; a square lattice's largest gap is 0.71 db, measured here 1.02 db).
         const auto boxShape = shape("type box; min (0.1 0.1 0.1); max (0.5 0.5 0.5);", 3);
         const auto sphereShape = shape("type sphere; centre (0.5 0.5 0.5); radius 0.3;", 3);
-        EXPECT_LT(largestGap(cubeShape->surface(0.05, Normals::outward, {}), boxShape->surface(0.0125, Normals::outward, {})), 1.1 * 0.05);
-        EXPECT_LT(largestGap(ballShape->surface(0.05, Normals::outward, {}), sphereShape->surface(0.0125, Normals::outward, {})), 1.1 * 0.05);
+        for (const auto& [sampled, exact] : {std::make_pair(cubeShape.get(), boxShape.get()),
+                                             std::make_pair(ballShape.get(), sphereShape.get())})
+            EXPECT_LT(largestGap(sampled->surface(0.05, Normals::outward, {}), exact->surface(0.0125, Normals::outward, {})),
+                      1.1 * 0.05);
         expectNormalsOnSurfaceAndTheWayAsked(*cubeShape, 0.05, "stl cube " + format);
         expectNormalsOnSurfaceAndTheWayAsked(*ballShape, 0.05, "stl icosphere " + format);
         // Through an edge and a vertex of the cube's triangulation, along a face's diagonal: inside once.
@@ -503,11 +509,11 @@ TEST(Shapes, GrownSurfaceLiesTheDistanceOut) {
 
     // The STL: a particle of the inner surface (the original when growing, the shrunk one when shrinking)
     // moved |distance| out along its normal lies on the outer one; exactly for the cube (its edges and corners
-    // kept square), within 2 % of the distance on the icosphere.
+    // kept square), within 0.5 % of the distance on the icosphere (measured: 0.2 %).
     StlCase c;
     for (const auto& [name, triangles, within] :
          std::vector<std::tuple<std::string, std::vector<Triangle>, double>>{
-             {"cube.stl", cube(0.1, 0.4), 1e-9}, {"ball.stl", icosphere({0.5, 0.5, 0.5}, 0.3, 3), 0.02}}) {
+             {"cube.stl", cube(0.1, 0.4), 1e-9}, {"ball.stl", icosphere({0.5, 0.5, 0.5}, 0.3, 3), 0.005}}) {
         const auto original = c.read(name, asciiStl(triangles));
         for (double distance : {0.05, -0.05}) {
             const auto g = original->grown(distance);

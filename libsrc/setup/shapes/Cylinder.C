@@ -64,7 +64,8 @@ private:
         Bounds local;
         local.lo = {0, -r_, 0};
         local.hi = {length_, r_, 0};
-        std::vector<BoundaryParticle> out = boxSurface(local, 2, db, normals, {closed[1], closed[2], closed[0], closed[0]});
+        std::vector<BoundaryParticle> out =
+            boxSurface(local, 2, db, normals, {closed[1], closed[2], closed[0], closed[0]});
         for (BoundaryParticle& q : out) {
             q.x = p1_ + q.x[0] * axis_ + q.x[1] * u_;
             q.normal = q.normal[0] * axis_ + q.normal[1] * u_;
