@@ -442,6 +442,23 @@ std::vector<double> Dictionary::vector(const std::string& key, int size) const {
     return v;
 }
 
+std::vector<std::vector<double>> Dictionary::vectorList(const std::string& key, int size) const {
+    const std::string item = "(" + std::to_string(size) + (size == 1 ? " number)" : " numbers)");
+    const Token& list = single(*this, key, "a list of " + item + " ( ... )", {Token::List});
+    std::vector<std::vector<double>> out;
+    for (const Token& t : list.items) {
+        bool good = t.kind == Token::List && static_cast<int>(t.items.size()) == size;
+        for (const Token& number : t.items) good = good && number.kind == Token::Number;
+        if (!good)
+            throw FatalError(where(fileName_, t.line > 0 ? t.line : lineOf(key)) + "keyword " + inQuotes(key) + ": entry " +
+                             std::to_string(out.size() + 1) + " " + inQuotes(render(t)) + " is not " + item);
+        std::vector<double> v;
+        for (const Token& number : t.items) v.push_back(toDouble(number));
+        out.push_back(v);
+    }
+    return out;
+}
+
 std::vector<std::string> Dictionary::wordList(const std::string& key) const {
     const std::string what = "a list of words ( ... )";
     const Token& list = single(*this, key, what, {Token::List});

@@ -49,6 +49,8 @@ public:
     bool boolean(const std::string& key, bool fallback) const;  // yes/no/true/false/on/off
     std::vector<double> scalarList(const std::string& key) const;          // ( 1 2 3 )
     std::vector<double> vector(const std::string& key, int size) const;     // list of exactly `size` numbers
+    // ( (x y) (x y) ... ): a list of lists of exactly `size` numbers each; a bad item is named with its own line.
+    std::vector<std::vector<double>> vectorList(const std::string& key, int size) const;
     std::vector<std::string> wordList(const std::string& key) const;       // ( a b c )
     const Dictionary& subDict(const std::string& key) const;
     const std::vector<Token>& tokens(const std::string& key) const;

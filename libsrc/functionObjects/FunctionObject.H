@@ -10,16 +10,19 @@
 #include <memory>
 #include <string>
 #include "core/RunTimeSelection.H"
+#include "solver/Parameters.H"
 
 namespace sph {
 
 class Engine;
 
-// Where the run starts: the case, and the time and step of the state it starts from (a restart's, or 0).
+// Where the run starts: the case, the time and step of the state it starts from (a restart's, or 0), and the
+// case's physics (dimension, dp, h, domain: what sampling needs).
 struct RunStart {
     std::string caseDir;
     double time = 0;
     std::int64_t step = 0;
+    PhysicsParameters physics;
 };
 
 class FunctionObject {

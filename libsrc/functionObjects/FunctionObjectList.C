@@ -4,8 +4,9 @@
 
 namespace sph {
 
-FunctionObjectList::FunctionObjectList(const RunStart& start, bool parallel) {
-    const Dictionary control = Dictionary::readFile(start.caseDir + "/system/controlDict");
+FunctionObjectList::FunctionObjectList(const RunStart& start, bool parallel, const FunctionsSource& source) {
+    const Dictionary control =
+        Dictionary::readFile(source.dictFile.empty() ? start.caseDir + "/system/controlDict" : source.dictFile);
     if (!control.found("functions")) return;
     const Dictionary& functions = control.subDict("functions");
     struct Enabled {
@@ -24,6 +25,8 @@ FunctionObjectList::FunctionObjectList(const RunStart& start, bool parallel) {
         const long interval = dict.integer("executeInterval", 1);
         if (interval < 1) dict.fail("executeInterval", "must be at least 1 (steps), got " + std::to_string(interval));
         if (!dict.boolean("enabled", true)) continue;
+        const std::vector<std::string>& only = source.types;
+        if (!only.empty() && std::find(only.begin(), only.end(), dict.word("type")) == only.end()) continue;
         if (parallel)
             functions.fail(name, "function objects are not available in a decomposed run (-parallel) yet; run the "
                                  "case serially, or set `enabled no;`");

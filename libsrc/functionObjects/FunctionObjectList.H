@@ -13,13 +13,21 @@
 
 namespace sph {
 
+// Where the entries are read from and which are made (sphProbes: a -dict file, and only the types that sample).
+struct FunctionsSource {
+    std::string dictFile;              // a file with a functions dictionary; empty: <case>/system/controlDict
+    std::vector<std::string> types;    // the types made (every entry is still checked); empty: all
+};
+
 class FunctionObjectList {
 public:
     FunctionObjectList() = default;
     // Every entry is read and checked before any is made, so a rejected controlDict leaves every series as
     // it was. parallel: a decomposed run, which refuses enabled entries for now (their reductions would have
     // to be combined over the ranks, ghosts left out).
-    FunctionObjectList(const RunStart& start, bool parallel);
+    FunctionObjectList(const RunStart& start, bool parallel, const FunctionsSource& source = {});
+
+    bool empty() const { return objects_.empty(); }
 
     // Whether any function object executes at `step` (the loop waits for the step's guards first).
     bool due(std::int64_t step) const;

@@ -19,7 +19,7 @@ namespace {
 
 // postProcessing/<name>/<startTime>/<name>.dat: the series holding the restart time (the latest start at or
 // before it, with the tolerance of a time name), else a new one started at it.
-std::string seriesPath(const RunStart& start, const std::string& name) {
+std::string seriesPath(const RunStart& start, const std::string& name, const std::string& file) {
     const fs::path root = fs::path(start.caseDir) / "postProcessing" / name;
     const double latest = start.time + 1e-12 * std::max(1.0, std::abs(start.time));
     std::string folder = timeName(start.time);
@@ -33,7 +33,7 @@ std::string seriesPath(const RunStart& start, const std::string& name) {
                 folder = candidate;
             }
         }
-    return (root / folder / (name + ".dat")).string();
+    return (root / folder / ((file.empty() ? name : file) + ".dat")).string();
 }
 
 // The shortest text that reads back as v (std::to_chars), so the file holds the exact values.
@@ -46,8 +46,8 @@ std::string number(double v) {
 } // namespace
 
 SeriesFile::SeriesFile(const RunStart& start, const std::string& name, const std::string& description,
-                       const std::vector<std::string>& columns)
-    : path_(seriesPath(start, name)) {
+                       const std::vector<std::string>& columns, const std::string& file)
+    : path_(seriesPath(start, name, file)) {
     header_ = "# " + description + "\n# Time\tstep";
     for (const std::string& column : columns) header_ += "\t" + column;
     header_ += "\n";

@@ -1,4 +1,5 @@
-// A function object's table of results in OpenFOAM's layout, <case>/postProcessing/<name>/<startTime>/<name>.dat:
+// A function object's table of results in OpenFOAM's layout, <case>/postProcessing/<name>/<startTime>/<name>.dat
+// (or <file>.dat there: the probes write one file a field):
 // `#` lines that say what it is and name the columns, then one line per execution: time, step, the values, tab
 // separated, each number in the shortest form that reads back as the same double.
 //
@@ -21,9 +22,9 @@ namespace sph {
 
 class SeriesFile {
 public:
-    // columns: the names of the values after time and step.
+    // columns: the names of the values after time and step; file: the file's name without .dat (default: name).
     SeriesFile(const RunStart& start, const std::string& name, const std::string& description,
-               const std::vector<std::string>& columns);
+               const std::vector<std::string>& columns, const std::string& file = "");
     ~SeriesFile();
     SeriesFile(const SeriesFile&) = delete;
     SeriesFile& operator=(const SeriesFile&) = delete;

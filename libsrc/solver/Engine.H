@@ -2,6 +2,7 @@
 // bodies) on one backend (OpenMP host or CUDA device). The driver sees only this interface, so VTK,
 // Boost and the dictionaries never reach CUDA code, and device state stays behind the pointer.
 #pragma once
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -28,6 +29,15 @@ struct FieldExtremes {
     double maxSpeed = 0;
 };
 
+// The kernel sums at a point over the fluid particles within the support of it (solver/Sampling.H):
+// sum_j W_j V_j (V_j = m / rho_j, the fluid fraction) and the same weights times p_j, rho_j and u_j. Shepard's
+// interpolation of f at the point is (sum W V f) / (sum W V); for the probes and wave gauges of functionObjects/.
+struct PointSums {
+    double weight = 0;
+    double pressure = 0, density = 0;
+    std::array<double, 3> velocity{};   // Dim components
+};
+
 class Engine {
 public:
     virtual ~Engine() = default;
@@ -52,6 +62,11 @@ public:
     // The guards of the last step (waits for the device): before its state is written or exchanged.
     virtual int guard() = 0;
     virtual FieldExtremes extremes() = 0;
+    // The kernel sums at these points ((x y) or (x y z); a point without fluid within a support has zero sums),
+    // computed where the particles are: the points go to the device and a few numbers a point come back. The
+    // fluid is binned by its current positions first (one pass and one sort of it), so any state between steps
+    // will do, the state after upload() included; the state itself is left as it was.
+    virtual std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) = 0;
     virtual double time() const = 0;
     virtual std::string describe() const = 0;   // backend, precision, template choices
     virtual std::size_t deviceBytes() const = 0;   // memory held for particle data

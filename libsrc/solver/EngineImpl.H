@@ -15,6 +15,7 @@
 #include "integrators/Integrators.H"
 #include "solver/Guards.H"
 #include "solver/Rates.H"
+#include "solver/Sampling.H"
 #include "solver/SortFunctors.H"
 
 namespace sph {
@@ -252,6 +253,47 @@ public:
         e.maxPressure = eos.pressure(e.maxDensity);
         return e;
     }
+
+    // ---- Sampling at points (Engine::sample, solver/Sampling.H) ----------------------------------------------
+    // The fluid is binned by its current positions into the cell arrays (cell_, order_, cellStart_ and the sort's
+    // scratch): between steps nothing reads them, and the next step's sort rewrites them from the same positions,
+    // so a run that samples is bit for bit the run that does not (test). Cost a call: one cell pass and one sort
+    // of the fluid, then one thread a point; the points' two small arrays grow to the largest call and are not
+    // counted in deviceBytes (a few kB).
+    std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
+        std::vector<PointSums> result(points.size());
+        if (points.empty()) return result;
+        B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
+        B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
+        constexpr int width = sampleWidth<Dim>;
+        std::vector<Real> xs(std::max(points.size() * Dim, samplePoints_.size()));
+        for (std::size_t k = 0; k < points.size(); ++k)
+            for (int d = 0; d < Dim; ++d) xs[k * Dim + d] = Real(points[k][d]);
+        B::upload(samplePoints_, xs);
+        if (sampleSums_.size() < points.size() * width) sampleSums_.resize(points.size() * width);
+        const Real support = Real(params_.supportRadius());
+        B::forEach(static_cast<int>(points.size()),
+                   SamplePoint<Real, Dim, typename S::Kernel>{view(), grid_, cellStart_.data(), order_.data(), samplePoints_.data(),
+                                                               sampleSums_.data(), pair_.kernel, support * support, Real(params_.mass),
+                                                               Tait<double>(params_.rho0, params_.P0, params_.gamma, params_.chi)});
+        std::vector<double> sums;
+        B::download(sampleSums_, sums);
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const double* s = sums.data() + k * width;
+            result[k].weight = s[0];
+            result[k].pressure = s[1];
+            result[k].density = s[2];
+            for (int d = 0; d < Dim; ++d) result[k].velocity[d] = s[3 + d];
+        }
+        return result;
+    }
+
+private:
+    Array<Real> samplePoints_;
+    Array<double> sampleSums_;
+
+public:
+    // ---- end of sampling --------------------------------------------------------------------------------------
 
     double time() const override { return time_; }
 

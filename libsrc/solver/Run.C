@@ -119,7 +119,7 @@ int runSolve(const SolveOptions& o) {
             judgeResource(diskNeed(caseDir, writeBytes, control, state.time), resources);
         }
         engine = makeEngine(choice.backend, control.precisionBytes, params);
-        functions = FunctionObjectList({caseDir, state.time, state.step}, o.parallel);
+        functions = FunctionObjectList({caseDir, state.time, state.step, params}, o.parallel);
     });
     if (partition->master()) banner(o, caseDir);
     state.precisionBytes = control.precisionBytes;

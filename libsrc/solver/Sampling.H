@@ -1,0 +1,65 @@
+// Kernel sums at a few points: what the probes and wave gauges (functionObjects/) interpolate from. One thread a
+// point loops over the fluid particles within the support of it through the cell grid, as the rates loop does
+// (solver/Rates.H), and sums
+//     sum_j W_j V_j   with V_j = m / rho_j   (the fluid fraction: about 1 inside the fluid, 1/2 at its surface,
+//                                             0 beyond a support from it)
+// and the same weights times p_j (from rho_j by the equation of state, in double, as the written fields are),
+// rho_j and u_j. The sums are in double whatever the run's precision (a few hundred points: the cost is nil).
+// The grid's cells must bin the particles by their current positions (EngineImpl::sample re-bins them first).
+#pragma once
+#include "eos/Tait.H"
+#include "grid/CellGrid.H"
+#include "solver/FluidView.H"
+
+namespace sph {
+
+// The sums of one point, in this order: weight, weight x p, weight x rho, weight x u (Dim components).
+template <int Dim>
+constexpr int sampleWidth = 3 + Dim;
+
+template <class Real, int Dim, class Kernel>
+struct SamplePoint {
+    FluidView<Real, Dim> f;
+    CellGrid<Real, Dim> grid;
+    const int* cellStart;   // of the binning by current positions
+    const int* order;       // sorted position -> particle
+    const Real* points;     // Dim numbers a point
+    double* sums;           // sampleWidth<Dim> numbers a point
+    Kernel kernel;
+    Real support2;
+    Real mass;
+    Tait<double> eos;
+
+    SPH_HD void operator()(int k) const {
+        double* out = sums + k * sampleWidth<Dim>;
+        for (int w = 0; w < sampleWidth<Dim>; ++w) out[w] = 0;
+        Vec<Real, Dim> x;
+        for (int d = 0; d < Dim; ++d) {
+            x[d] = points[k * Dim + d];
+            // Beyond the grid's reach (or not a number): no particle within the support; inside, the cell
+            // coordinates are well within an int's range.
+            const Real cell = (x[d] - grid.origin[d]) * grid.invCellSize;
+            if (!(cell > Real(-grid.reach - 1) && cell < Real(grid.n[d] + grid.reach + 1))) return;
+        }
+        int c[Dim];
+        grid.coords(x, c);
+        grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
+            for (int s = begin; s < end; ++s) {
+                const int j = order[s];
+                const Packed4<Real> xRho = f.xRho[j];
+                const Vec<Real, Dim> r = x - vectorPart<Real, Dim>(xRho);
+                const Real r2 = dot(r, r);
+                if (!(r2 < support2)) continue;
+                const double rho = double(xRho.v[3]);
+                const double wv = double(kernel.value(msqrt(r2))) * double(mass) / rho;
+                out[0] += wv;
+                out[1] += wv * eos.pressure(rho);
+                out[2] += wv * rho;
+                const Packed4<Real> uP = f.uP[j];
+                for (int d = 0; d < Dim; ++d) out[3 + d] += wv * double(uP.v[d]);
+            }
+        });
+    }
+};
+
+} // namespace sph
