@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
-#include "TestSupport.H"
+#include "FunctionObjectSupport.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
@@ -21,69 +21,8 @@ using namespace sphtest;
 
 namespace {
 
-// controlDict's functions dictionary with one entry per (name, body) pair, appended to the tank's controlDict.
-void addFunctions(const std::string& caseDir, const std::vector<std::pair<std::string, std::string>>& entries) {
-    std::string text = "functions\n{\n";
-    for (const auto& [name, body] : entries) text += "    " + name + "\n    {\n" + body + "    }\n";
-    writeFile(caseDir + "/system/controlDict", readFile(caseDir + "/system/controlDict") + text + "}\n");
-}
-
 std::string fieldMinMax(int executeInterval) {
     return "        type fieldMinMax;\n        executeInterval " + std::to_string(executeInterval) + ";\n";
-}
-
-// The line of `file` on which `text` first appears (1-based; 0: nowhere).
-int lineOf(const std::string& file, const std::string& text) {
-    std::istringstream in(readFile(file));
-    std::string line;
-    for (int n = 1; std::getline(in, line); ++n)
-        if (line.find(text) != std::string::npos) return n;
-    return 0;
-}
-
-// A tank to 0.1 s (writes at 0.05 and 0.1), its 0/ made.
-void makeTank(const std::string& caseDir, const std::string& precision = "double") {
-    writeTankCase(caseDir, 0.02, 0.4, 0.2, 0.1, 0.05, precision);
-    ASSERT_EQ(runApp("sphMakeCase", "-case " + caseDir).exitCode, 0);
-}
-
-RunResult solve(const std::string& caseDir, const std::string& options = "") {
-    RunResult r = runApp("sphSolve", "-case " + caseDir + " " + options);
-    EXPECT_EQ(r.exitCode, 0) << r.output;
-    return r;
-}
-
-// The steps a run took, from its log's "End of run: N steps".
-long stepsTaken(const RunResult& r) {
-    const std::size_t at = r.output.find("End of run: ");
-    EXPECT_NE(at, std::string::npos) << r.output;
-    return at == std::string::npos ? -1 : std::strtol(r.output.c_str() + at + 12, nullptr, 10);
-}
-
-struct Series {
-    std::vector<std::string> header;
-    std::vector<std::vector<double>> rows;   // time, step, values
-};
-
-Series readSeries(const std::string& path) {
-    Series s;
-    std::istringstream in(readFile(path));
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.rfind("#", 0) == 0) {
-            s.header.push_back(line);
-            continue;
-        }
-        std::istringstream fields(line);
-        std::vector<double> row;
-        for (double v; fields >> v;) row.push_back(v);
-        s.rows.push_back(row);
-    }
-    return s;
-}
-
-std::string seriesPath(const std::string& caseDir, const std::string& name, const std::string& startTime) {
-    return caseDir + "/postProcessing/" + name + "/" + startTime + "/" + name + ".dat";
 }
 
 } // namespace
@@ -251,13 +190,16 @@ TEST(FunctionObjects, AddedAtARestartStartsASeriesAtTheRestartTime) {
     EXPECT_FALSE(fs::exists(late.path + "/postProcessing/minMax/0"));
 }
 
-// No functions dictionary (or its entries disabled): no postProcessing folder; with fieldMinMax every step
-// (a guard wait and two reductions a step) the particles are bit for bit those of the run without.
+// No functions dictionary (or its entries disabled): no postProcessing folder; with fieldMinMax, probes and wave
+// gauges every step (a guard wait, two reductions and two re-binnings a step) the particles are bit for bit those
+// of the run without.
 TEST(FunctionObjects, WithoutFunctionsNothingIsWrittenAndTheRunIsTheSame) {
     TempDir plain("functionsNone"), disabled("functionsDisabled"), every("functionsEvery");
     for (const std::string& c : {plain.path, disabled.path, every.path}) makeTank(c, "float");
     addFunctions(disabled.path, {{"minMax", fieldMinMax(1) + "        enabled no;\n"}});
-    addFunctions(every.path, {{"minMax", fieldMinMax(1)}});
+    addFunctions(every.path, {{"minMax", fieldMinMax(1)},
+                              {"p1", "        type probes;\n        fields (p U);\n        probeLocations ((0.2 0.1) (0.1 0.15));\n"},
+                              {"g1", "        type waveGauges;\n        gaugeLocations ((0.2));\n"}});
     for (const std::string& c : {plain.path, disabled.path, every.path}) {
         const RunResult r = solve(c);
         EXPECT_EQ(r.output.find("Functions  :") == std::string::npos, c != every.path) << r.output;
