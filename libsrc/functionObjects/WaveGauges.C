@@ -37,7 +37,11 @@ public:
         zTop_ = dict.scalar("zMax", physics_.domainMax[vertical]);
         const double zMin = dict.scalar("zMin", physics_.domainMin[vertical]);
         if (!(zTop_ > zMin)) dict.fail(dict.found("zMax") ? "zMax" : "zMin", "zMax must be above zMin");
-        samples_ = static_cast<std::size_t>(std::ceil((zTop_ - zMin) / (0.25 * physics_.dp))) + 1;
+        const double intervals = std::ceil((zTop_ - zMin) / (0.25 * physics_.dp));
+        if (!(intervals <= 1e6))
+            dict.fail(dict.found("zMax") ? "zMax" : "zMin", "the line from zMin to zMax would take " + numberText(intervals) +
+                                                                " samples of dp/4 (at most 1e6): bound it closer to the water");
+        samples_ = static_cast<std::size_t>(intervals) + 1;
         spacing_ = (zTop_ - zMin) / double(samples_ - 1);
         std::string description = "waveGauges " + name + ": the free surface's height (m) on vertical lines, where the "
                                   "fluid fraction sum W V crosses 1/2, sampled every " + numberText(spacing_) +

@@ -11,6 +11,7 @@
 #include "caseio/CaseSettings.H"
 #include "core/FatalError.H"
 #include "dictionary/Dictionary.H"
+#include "functionObjects/FunctionObjectList.H"
 #include "parallel/SlabDecomposition.H"
 #include "post/FreeSurface.H"
 #include "post/SurfaceError.H"
@@ -133,7 +134,13 @@ std::vector<std::pair<std::string, Reader>> readersOf(const std::string& file, c
         for (double rho : made.state.density) v.push_back({"particle density", rho});
         return v;
     };
-    if (file == "controlDict") return {{"readControlDict", [](const std::string& c) { return controlValues(readControlDict(c)); }}};
+    // What sphSolve reads of controlDict: its settings and the function objects (each entry read and checked).
+    const Reader control = [](const std::string& c) -> std::optional<Values> {
+        const Values v = controlValues(readControlDict(c));
+        [[maybe_unused]] const FunctionObjectList functions({c, 0, 0, readPhysics(c)}, false);
+        return v;
+    };
+    if (file == "controlDict") return {{"readControlDict and the functions", control}};
     if (file == "sphSchemes") return {{"readPhysics", physics}};
     if (file == "fluidProperties") return {{"readPhysics", physics}, {"makeCase", make}};
     if (file == "sphMakeCaseDict") return {{"makeCase", make}};
