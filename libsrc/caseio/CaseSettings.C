@@ -142,12 +142,13 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     addCoeffsNames(V{}, keys);
     addCoeffsNames(D{}, keys);
     addCoeffsNames(W{}, keys);
+    addCoeffsNames(Integrators{}, keys);
     dict.checkKeys(keys);
     p.kernel = dict.word("kernel", typeNames(Kernels<double, 2>{}));
     p.viscosity = readSelection<V>(dict, "viscosity", "", p, p.viscosityCoeffs);
     p.densityDiffusion = readSelection<D>(dict, "densityDiffusion", "none", p, p.diffusionCoeffs);
     p.boundary = readSelection<W>(dict, "boundary", "", p, p.boundaryCoeffs);
-    p.integrator = dict.word("integrator", typeNames(Integrators{}));
+    p.integrator = readSelection<Integrators>(dict, "integrator", "", p, p.integratorCoeffs);
     if (dict.found("neighbourSearch")) {
         const Dictionary& search = dict.subDict("neighbourSearch");
         search.checkKeys({"cellsPerSupport", "chunk", "rows"});

@@ -5,6 +5,7 @@
 // symplectic scheme (integrators/Symplectic.H).
 #pragma once
 #include "core/Qualifiers.H"
+#include "dictionary/Coefficients.H"
 #include "eos/Tait.H"
 #include "solver/FluidView.H"
 
@@ -35,7 +36,18 @@ struct PredictHalfStep {
     }
 };
 
-struct RungeKutta2 {
+// What the two-stage integrators (this one and integrators/Symplectic.H) share as entries of the table
+// (integrators/Integrators.H): no coefficients, two rate evaluations a step, no previous state kept.
+struct TwoStageIntegrator {
+    static constexpr const char* coeffsName = nullptr;
+    static constexpr bool coeffsRequired = false;
+    static constexpr int evaluations = 2;   // the start's rates and the midpoint's (after PredictHalfStep)
+    static constexpr bool keepsPreviousState = false;
+    template <class Parameters>
+    static void read(const Dictionary&, const Parameters&, Coefficients&) {}
+};
+
+struct RungeKutta2 : TwoStageIntegrator {
     static constexpr const char* name = "rungeKutta2";
 
     // Stage 2: the full step from the start state with the midpoint rates. The pressure slot keeps the

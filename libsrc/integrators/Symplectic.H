@@ -9,7 +9,7 @@
 
 namespace sph {
 
-struct Symplectic {
+struct Symplectic : TwoStageIntegrator {
     static constexpr const char* name = "symplectic";
 
     template <class Real, int Dim>

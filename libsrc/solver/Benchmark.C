@@ -87,18 +87,21 @@ TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp
         const auto start = std::chrono::steady_clock::now();
         auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         int taken = 0;
+        long evaluations = 0;
         bool failed = false;
         while (taken < count && !failed && (taken == 0 || elapsed() < seconds)) {
-            failed = engine.step(control, 1e30).earlierGuard != 0;
+            const StepReport report = engine.step(control, 1e30);
+            failed = report.earlierGuard != 0;
             taken += !failed;
+            evaluations += failed ? 0 : report.evaluations;
         }
         if (failed || engine.guard()) throw FatalError(what + " failed its guards (solver/Guards.H)");
-        return std::make_pair(taken, elapsed());
+        return std::make_tuple(taken, evaluations, elapsed());
     };
     if (warmUp > 0) run(warmUp, 1e30);
     TimedSample sample;
     const double startTime = engine.time();
-    std::tie(sample.steps, sample.seconds) = run(steps, maxSeconds);
+    std::tie(sample.steps, sample.evaluations, sample.seconds) = run(steps, maxSeconds);
     sample.simulated = engine.time() - startTime;
     return sample;
 }
@@ -108,6 +111,7 @@ std::size_t countInteractions(const CaseState& s, const PhysicsParameters& p) {
 }
 
 int runBenchmark(const BenchmarkOptions& o) {
+    if (!o.scene.empty()) return runSceneBenchmark(o);
     const std::string caseDir = checkCaseDir(o.caseDir);
     std::vector<std::string> backends = o.backends;
     if (backends.empty()) {
@@ -122,16 +126,16 @@ int runBenchmark(const BenchmarkOptions& o) {
     const std::string device = cudaDeviceCount() > 0 ? cudaDeviceName() : "none";
     std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
               << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
-    const char* head = "%-8s %2s %9s %9s %-6s %-5s %3s %3s %3s %6s %8s %9s %11s %9s %10s %8s\n";
-    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "thr", "cps", "chk", "rows", "wall_s", "ms/step", "ptcl-step/s",
-                "ms/step/M", "pairs/s", "B/ptcl");
+    const char* head = "%-8s %2s %9s %9s %-6s %-5s %-11s %3s %3s %3s %6s %8s %9s %11s %9s %10s %8s\n";
+    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "wall_s", "ms/step",
+                "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");
     std::ofstream csv;
     if (!o.csv.empty()) {
         const bool fresh = !std::ifstream(o.csv).good();
         csv.open(o.csv, std::ios::app);
         if (!csv) throw FatalError("cannot write " + o.csv);
         if (fresh)
-            csv << "case,dimension,dp,fluid,total,precision,backend,threads,cells_per_support,chunk,rows,steps,wall_s,ms_per_step,particle_steps_per_s,"
+            csv << "case,dimension,dp,fluid,total,precision,backend,integrator,threads,cells_per_support,chunk,rows,steps,wall_s,ms_per_step,particle_steps_per_s,"
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
@@ -149,16 +153,19 @@ int runBenchmark(const BenchmarkOptions& o) {
                 throw FatalError("-chunk: expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) +
                                  ", got " + std::to_string(chunk));
         const std::size_t interactions = countInteractions(made.state, p);
-        struct Row { std::string backend, precision; int cells, chunk, cutRows, threads; };
+        const std::vector<std::string> integratorChoices = o.integrators.empty() ? std::vector<std::string>{p.integrator} : o.integrators;
+        struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, threads; };
         std::vector<Row> rows;
         for (const std::string& backendName : backends)
             for (const std::string& precision : o.precisions)
-                for (int cells : cellChoices)
-                    for (int chunk : chunkChoices)
-                        for (int cut : rowChoices)
-                            for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
-                                rows.push_back({backendName, precision, cells, chunk, cut, t});
+                for (const std::string& integrator : integratorChoices)
+                    for (int cells : cellChoices)
+                        for (int chunk : chunkChoices)
+                            for (int cut : rowChoices)
+                                for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
+                                    rows.push_back({backendName, precision, integrator, cells, chunk, cut, t});
         for (const Row& row : rows) {
+            p.integrator = row.integrator;
             p.cellsPerSupport = row.cells;
             p.neighbourChunk = row.chunk;
             p.cutRows = row.cutRows;
@@ -167,23 +174,23 @@ int runBenchmark(const BenchmarkOptions& o) {
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
             CaseState state = made.state;
             engine->upload(state);
-            const double wall = timeSteps(*engine, TimeStepControl(), 5, o.steps, 1e30,
-                                          "a benchmark step (" + row.precision + ", " + row.backend + ", dp " +
-                                              std::to_string(dp) + ")")
-                                    .seconds;
+            const TimedSample sample = timeSteps(*engine, TimeStepControl(), 5, o.steps, 1e30,
+                                                 "a benchmark step (" + row.precision + ", " + row.backend + ", " +
+                                                     row.integrator + ", dp " + std::to_string(dp) + ")");
+            const double wall = sample.seconds;
             engine->download(state);
             const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
             const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
-            const double pairsPerSecond = 2.0 * interactions * o.steps / wall;  // two evaluations per RK2 step
+            const double pairsPerSecond = double(interactions) * sample.evaluations / wall;   // per evaluation made
             const double bytes = double(engine->deviceBytes()) / total;
             const char* rowsName = row.cutRows < 0 ? "-" : rowsWords[row.cutRows];
-            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %3d %3d %3d %6s %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
-                        p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.threads, row.cells,
+            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %-11.11s %3d %3d %3d %6s %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+                        p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.integrator.c_str(), row.threads, row.cells,
                         row.chunk, rowsName, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
             std::fflush(stdout);
             if (csv)
                 csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << row.precision << ","
-                    << row.backend << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << o.steps << ","
+                    << row.backend << "," << row.integrator << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << o.steps << ","
                     << wall << "," << msStep << "," << pps << "," << msStep / (total / 1e6) << "," << interactions << ","
                     << pairsPerSecond << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
         }

@@ -17,17 +17,23 @@ struct BenchmarkOptions {
     std::vector<int> cellsPerSupport;       // empty: the case's sphSchemes
     std::vector<int> chunks;                // rates-loop candidate chunk; empty: the case's sphSchemes
     std::vector<int> cutRows;               // 0 full rows, 1 rows cut to the support sphere; empty: sphSchemes
+    std::vector<std::string> integrators;   // empty: the case's sphSchemes (a scene: rungeKutta2 and verlet)
+    std::string scene;                      // non-empty: runSceneBenchmark's scene instead of the case
     int steps = 200;
     std::string csv;
 };
 
 int runBenchmark(const BenchmarkOptions& options);
+// A built-in scene (solver/BenchmarkScene.C: damBreakDualSPHysics, issue 20's dam break) run to its end time for each
+// integrator and h/dp: steps, wall time, force evaluations per second, simulated seconds per wall second.
+int runSceneBenchmark(const BenchmarkOptions& options);
 
 // A short timed run of an engine, no writes: `warmUp` untimed steps (first launches, caches), then `steps` timed
 // ones, or fewer when maxSeconds have passed (at least one). A step that fails its guards (solver/Guards.H) is a
 // FatalError naming `what`.
 struct TimedSample {
     int steps = 0;
+    long evaluations = 0;   // the rate evaluations the timed steps made (one or two a step: the integrator's)
     double seconds = 0;     // wall time of the timed steps
     double simulated = 0;   // the simulated time they advanced
 };

@@ -19,6 +19,7 @@ struct StepReport {
     // reports with this step's CFL maxima. Non-zero: that step failed, and this call did nothing: the failed
     // state is in place for the diagnosis and restorePreviousStep.
     int earlierGuard = 0;
+    int evaluations = 0;   // rate evaluations this step made (its integrator's: integrators/Integrators.H)
 };
 
 // The ranges of the fluid's fields now, reduced where the particles are (a few words come back): for the run
@@ -56,7 +57,8 @@ public:
     virtual void restorePreviousStep() = 0;
     // Ids of the fluid particles the last rates evaluation found behind a wall.
     virtual std::vector<int> particlesBehindWalls() const = 0;
-    // One RK2 step: rates at the start, dt from `control` (not beyond untilWrite), midpoint, final. Its own
+    // One step of the chosen integrator: rates at the start, dt from `control` (not beyond untilWrite), and for a
+    // two-stage integrator the midpoint and its rates, then the corrector. Its own
     // guards come with the next step (StepReport::earlierGuard) or from guard().
     virtual StepReport step(const TimeStepControl& control, double untilWrite) = 0;
     // The guards of the last step (waits for the device): before its state is written or exchanged.

@@ -27,7 +27,8 @@ class EngineImpl final : public Engine {
 
 public:
     explicit EngineImpl(const PhysicsParameters& p)
-        : params_(p), eos_(p.rho0, p.P0, p.gamma, p.chi), pair_(p), wall_(p), integrator_(typeIndex<Integrators>(p.integrator)) {
+        : params_(p), eos_(p.rho0, p.P0, p.gamma, p.chi), pair_(p), wall_(p), integrator_(typeIndex<Integrators>(p.integrator)),
+          traits_(integratorTraits(integrator_)) {
         if (integrator_ < 0)
             throw FatalError("unknown integrator '" + p.integrator + "'; expected " + choices<Integrators>());
         for (int d = 0; d < Dim; ++d) gravity_[d] = Real(p.gravity[d]);
@@ -46,9 +47,11 @@ public:
     }
 
     // Bytes held per fluid particle: two records of 4 reals, 3 Dim + 3 reals (5 Dim + 3 in float: the
-    // position remainders; one fewer in 2D, whose sound speed is in a record) and 5 ints (see the members).
-    static constexpr std::size_t bytesPerFluidParticle() {
-        return (8 + (FluidView<Real, Dim>::compensated ? 5 : 3) * Dim + (FluidView<Real, Dim>::soundSpeedInRecord ? 2 : 3)) *
+    // position remainders; one fewer in 2D, whose sound speed is in a record), 5 ints (see the members), and
+    // Dim + 1 reals more for an integrator that keeps the previous step's start state (Verlet).
+    static constexpr std::size_t bytesPerFluidParticle(bool keepsPreviousState) {
+        return (8 + (FluidView<Real, Dim>::compensated ? 5 : 3) * Dim + (FluidView<Real, Dim>::soundSpeedInRecord ? 2 : 3) +
+                (keepsPreviousState ? Dim + 1 : 0)) *
                    sizeof(Real) + 5 * sizeof(int);
     }
 
@@ -70,6 +73,9 @@ public:
     void replaceFluid(const CaseState& s) override { uploadFluid(s); }
 
     void setDecomposed(MaximaReduction reduceMaxima) override {
+        if (traits_.keepsPreviousState)   // each step's exchange (replaceFluid) would drop the previous state
+            throw FatalError("integrator " + params_.integrator + " is not available in decomposed runs yet: "
+                             "its previous step's state does not cross the exchange; use rungeKutta2 or symplectic");
         decomposed_ = true;
         reduceMaxima_ = std::move(reduceMaxima);
     }
@@ -108,6 +114,10 @@ private:
             }
         }
         for (Array<Real>* a : {&rho0_, &drho_}) a->resize(n_);
+        const int previous = traits_.keepsPreviousState ? n_ : 0;   // a scene pays only for its integrator
+        for (int d = 0; d < Dim; ++d) uPrevious_[d].resize(previous);
+        rhoPrevious_.resize(previous);
+        previousHeld_ = false;   // the first step after a load is first order (NOTES: restarts)
         c_.resize(FluidView<Real, Dim>::soundSpeedInRecord ? 0 : n_);
         B::upload(id_, s.fluidId);
         for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
@@ -168,7 +178,8 @@ public:
         report.earlierGuard = static_cast<int>(words[guardWord(parity ^ 1)]);
         if (report.earlierGuard) {
             --sorts_;
-            id_.swap(idSpare_);
+            swapSortedSets();
+            previousHeld_ = false;   // the sort's order no longer maps the previous state
             B::zero(words_, guardWord(parity ^ 1), 1);   // a caller that steps on goes on from the failed state
             return report;
         }
@@ -182,22 +193,27 @@ public:
                              ": max(c + |u|) = " + std::to_string(report.maxSignal) +
                              ", max |a| = " + std::to_string(report.maxAcceleration));
         report.deltaT = dt;
+        report.evaluations = traits_.evaluations;
 
-        B::forEach(n_, PredictHalfStep<Real, Dim>{view(), Real(0.5 * dt), eos_});
         // The bodies move by the fluid's integrator: their heights at the midpoint rates and at the step's end.
         std::vector<double> midHeight(bodyHeight_.size()), endHeight(bodyHeight_.size());
+        bool firstOrder = !previousHeld_;   // integrators that keep a previous state: none held, or the periodic step
         forEachType(Integrators{}, [&](auto integrator, int index) {
+            using I = typename decltype(integrator)::type;
             if (index != integrator_) return;
             for (std::size_t b = 0; b < bodyHeight_.size(); ++b) {
                 const BodyMotion& m = params_.bodies[b];
-                endHeight[b] = decltype(integrator)::type::advanceHeight(
-                    bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
+                endHeight[b] = I::advanceHeight(bodyHeight_[b], dt, [&m](double y) { return m.heightRate(y); }, midHeight[b]);
             }
+            if constexpr (I::keepsPreviousState) firstOrder = firstOrder || I::firstOrderAt(params_.integratorCoeffs, step_);
         });
-        // The midpoint rates' kernel is the first rates' (one rates kernel per scheme, for a block reduction's
-        // cost); its maxima, into the words already read, are not wanted.
-        B::max2Into(n_, thenReduce(unlessFailed(rates(solidsAt(midHeight)), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
-                    words_.data() + maximaWord);
+        if (traits_.evaluations == 2) {   // two-stage integrators: the predictor and the midpoint rates
+            B::forEach(n_, PredictHalfStep<Real, Dim>{view(), Real(0.5 * dt), eos_});
+            // The midpoint rates' kernel is the first rates' (one rates kernel per scheme, for a block reduction's
+            // cost); its maxima, into the words already read, are not wanted.
+            B::max2Into(n_, thenReduce(unlessFailed(rates(solidsAt(midHeight)), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+                        words_.data() + maximaWord);
+        }
         GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
                                     Real(params_.rho0 * (1 + params_.densityBand)), decomposed_};
         for (int d = 0; d < Dim; ++d) {
@@ -206,9 +222,10 @@ public:
         }
         Real* guardOut = words_.data() + guardWord(parity);
         forEachType(Integrators{}, [&](auto integrator, int index) {
-            using Corrector = typename decltype(integrator)::type::template Corrector<Real, Dim>;
-            if (index == integrator_) B::max2Into(n_, thenReduce(Corrector{view(), Real(dt)}, guard), guardOut);
+            using I = typename decltype(integrator)::type;
+            if (index == integrator_) B::max2Into(n_, thenReduce(makeCorrector<I>(view(), Real(dt), firstOrder), guard), guardOut);
         });
+        previousHeld_ = true;   // this step's start state, the next one's previous (swapped in by the sort)
         last_ = {time_, previousDeltaT_, bodyHeight_};
         bodyHeight_ = endHeight;
 
@@ -232,6 +249,7 @@ public:
         previousDeltaT_ = last_.previousDeltaT;
         bodyHeight_ = last_.bodyHeight;
         --step_;
+        previousHeld_ = false;   // the previous state went with the step's sort
     }
 
     // Two reductions of maxima (the backends reduce non-negative values): rho and 1/rho, |u|. The words are the
@@ -307,12 +325,12 @@ public:
     }
 
     std::size_t deviceBytes() const override {
-        std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + c_.bytes() + drho_.bytes() +
+        std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
                             behindWall_.bytes() + solidCellStart_.bytes() + wallRho_.bytes() + wallP_.bytes() +
                             wallC_.bytes();
         for (int d = 0; d < Dim; ++d)
-            bytes += x0_[d].bytes() + u0_[d].bytes() + a_[d].bytes() +
+            bytes += x0_[d].bytes() + u0_[d].bytes() + uPrevious_[d].bytes() + a_[d].bytes() +
                      xLow_[d].bytes() + xLow0_[d].bytes() +
                      solidX_[d].bytes() + solidNormal_[d].bytes() + wallU_[d].bytes();
         return bytes + sortScratch_.bytes() + words_.bytes();
@@ -322,7 +340,8 @@ public:
     // engine: sphCheckCase's memory figure. The same arrays; a moving body's grid (the cells around it) is left out.
     static double bytesFor(const PhysicsParameters& p, double fluid, double solid) {
         const double fluidCells = gridCells(p, p.cellsPerSupport), wallCells = gridCells(p, 1);
-        return fluid * bytesPerFluidParticle() + solid * bytesPerBoundaryParticle() +
+        return fluid * bytesPerFluidParticle(integratorTraits(typeIndex<Integrators>(p.integrator)).keepsPreviousState) +
+               solid * bytesPerBoundaryParticle() +
                (fluidCells + 1 + wallCells + 1) * sizeof(int) + B::SortScratch::bytesFor(fluid, fluidCells) +
                wordCount * sizeof(Real);
     }
@@ -339,7 +358,10 @@ private:
             v.a[d] = a_[d].data();
             v.xLow[d] = xLow_[d].data();
             v.xLow0[d] = xLow0_[d].data();
+            v.uPrevious[d] = uPrevious_[d].data();
         }
+        v.rhoPrevious = rhoPrevious_.data();
+        v.order = order_.data();
         v.c = c_.data();
         v.rho0 = rho0_.data();
         v.drho = drho_.data();
@@ -355,13 +377,23 @@ private:
     // sequence for each way round the two id arrays are. While the step before has failed (earlierGuard,
     // UnlessFailed) nothing of the state changes; the radix sort of the unchanged cells is harmless.
     void sortFluid(const Real* earlierGuard) {
-        id_.swap(idSpare_);   // the ids of the unsorted state, which the gather reads
+        swapSortedSets();
         sortSequence_[sorts_++ & 1].run([this, earlierGuard] {
             B::forEach(n_, unlessFailed(AssignCell<Real, Dim>{view(), grid_}, earlierGuard));
             B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
             B::forEach(n_, unlessFailed(GatherSorted<Real, Dim>{view(), order_.data(), idSpare_.data(), grid_}, earlierGuard));
             B::forEach(n_, unlessFailed(LoadStartState<Real, Dim>{view(), eos_}, earlierGuard));
         });
+    }
+
+    // Before the sort: the ids of the unsorted state become the spare ones, which the gather reads; with an integrator
+    // that keeps the previous state, the start state's u0, rho0 (the step before's) likewise become the previous ones
+    // (read through the sort's order), and the gather writes the new start state over the older ones.
+    void swapSortedSets() {
+        id_.swap(idSpare_);
+        if (!traits_.keepsPreviousState) return;
+        for (int d = 0; d < Dim; ++d) u0_[d].swap(uPrevious_[d]);
+        rho0_.swap(rhoPrevious_);
     }
 
     // The boundary particles with the bodies at these heights; a boundary kind that carries pressure gets its
@@ -501,6 +533,7 @@ private:
     FluidPair<Real, Dim, S> pair_;
     typename S::Boundary wall_;
     int integrator_;   // its place in Integrators
+    IntegratorTraits traits_;
     Vec<Real, Dim> gravity_{};
     bool decomposed_ = false;
     MaximaReduction reduceMaxima_;
@@ -515,6 +548,9 @@ private:
     static constexpr bool compensated = FluidView<Real, Dim>::compensated;
     Array<Real> xLow_[Dim], xLow0_[Dim];   // float only: remainders of x and x0 (empty in double)
     Array<Real> rho0_, c_, drho_;
+    // Integrators that keep the previous step's start state only (else empty): u_{n-1}, rho_{n-1} (integrators/Verlet.H)
+    Array<Real> uPrevious_[Dim], rhoPrevious_;
+    bool previousHeld_ = false;   // they hold the step before's start state (not after a load, a restore, a failure)
     Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
     typename B::SortScratch sortScratch_;
     typename B::Sequence sortSequence_[2];

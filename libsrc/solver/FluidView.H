@@ -27,6 +27,11 @@ struct FluidView {
     // Float only: the rounding remainders of x and x0 (integrators/CompensatedSum.H).
     Real* xLow[Dim];
     Real* xLow0[Dim];
+    // Integrators that keep the previous step's start state (integrators/Verlet.H): u_{n-1} and rho_{n-1}, still in
+    // the step before's order, which the sort's order maps to (particle i was order[i] before the sort). Null else.
+    const Real* uPrevious[Dim];
+    const Real* rhoPrevious;
+    const int* order;
     static constexpr bool compensated = sizeof(Real) < sizeof(double);
 
     SPH_HD SPH_INLINE Vec<Real, Dim> position(int i) const { return vectorPart<Real, Dim>(xRho[i]); }

@@ -34,6 +34,7 @@ struct PhysicsParameters {
     Coefficients boundaryCoeffs;
     std::string integrator = "rungeKutta2";
     std::string wallsMadeFor = "repulsive";   // the boundary kind whose layers sphMakeCase made (particleProperties)
+    Coefficients integratorCoeffs;
     double solidSpacing = 0;             // boundary particle spacing (Monaghan-Kos db)
     double stillWaterLevel = 0;          // height of the initial free surface (Monaghan-Kos eps(z))
     double stillWaterDepth = 1;          // h0: initial depth of the fluid

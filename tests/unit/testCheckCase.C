@@ -173,9 +173,11 @@ TEST(CheckCase, EngineBytesAreWhatTheEngineHolds) {
     for (const auto& [caseDir, dp, exact] : {std::tuple{tank.path, 0.0, true}, std::tuple{wave.path, 0.0, false},
                                              std::tuple{dam.path, 0.06, true}})
         for (const sph::Backend backend : backends)
-            for (const int precision : {4, 8}) {
+            for (const int precision : {4, 8})
+              for (const char* integrator : {"rungeKutta2", "verlet"}) {   // Verlet keeps Dim + 1 reals more
                 sph::MadeCase made = sph::makeCase(caseDir, dp);
                 sph::readSchemes(caseDir, made.parameters);
+                made.parameters.integrator = integrator;
                 const auto engine = sph::makeEngine(backend, precision, made.parameters);
                 made.state.precisionBytes = precision;
                 engine->upload(made.state);
@@ -184,7 +186,7 @@ TEST(CheckCase, EngineBytesAreWhatTheEngineHolds) {
                 const double figure = sph::engineBytes(backend, precision, made.parameters, double(made.state.fluidCount()),
                                                        double(made.state.solidCount()));
                 if (exact) {
-                    EXPECT_EQ(figure, held) << caseDir << " precision " << precision;
+                    EXPECT_EQ(figure, held) << caseDir << " precision " << precision << " " << integrator;
                 } else {
                     EXPECT_NEAR(figure, held, 0.01 * held) << caseDir << " precision " << precision;
                 }

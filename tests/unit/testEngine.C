@@ -93,6 +93,51 @@ TEST(Engine, FreeFluidBlockConservesMomentum2D) { checkMomentum(2, 30); }
 TEST(Engine, FreeFluidBlockConservesMomentum3D) { checkMomentum(3, 10); }
 TEST(Engine, FreeFluidBlockConservesMomentumSymplecticLaminar) { checkMomentum(2, 20, "symplectic", "laminar"); }
 
+TEST(Engine, FreeFluidBlockConservesMomentumVerlet) { checkMomentum(2, 20, "verlet"); }
+
+// A step makes its integrator's rate evaluations (the rates loop is what a step costs): Verlet one, the two-stage
+// schemes two; and Verlet holds Dim + 1 reals a fluid particle more (u_{n-1}, rho_{n-1}), the others none.
+TEST(Engine, EachStepMakesItsIntegratorsEvaluations) {
+    CaseState s = freeBlock(3, 8, 5);
+    std::size_t rk2Bytes = 0;
+    for (const auto& [integrator, evaluations] : {std::pair{"rungeKutta2", 2}, std::pair{"symplectic", 2}, std::pair{"verlet", 1}}) {
+        PhysicsParameters p = freeBlockParameters(3);
+        p.integrator = integrator;
+        auto engine = makeHostEngine(4, p);
+        engine->upload(s);
+        for (int n = 0; n < 3; ++n) EXPECT_EQ(engine->step(TimeStepControl(), 1e9).evaluations, evaluations) << integrator;
+        if (!rk2Bytes) rk2Bytes = engine->deviceBytes();
+        EXPECT_EQ(engine->deviceBytes() - rk2Bytes, std::string(integrator) == "verlet" ? s.fluidCount() * 4 * sizeof(float) : 0)
+            << integrator;
+    }
+}
+
+// Verlet restarts with a first-order step (no u_{n-1} in the state file), and its periodic first-order step falls on
+// Time's step counts that are multiples of the period: so a restart written at such a step continues the run bit
+// for bit, and one written elsewhere differs (its first step is first order) but stays close.
+TEST(Engine, VerletRestartAtItsPeriodicStepContinuesExactly) {
+    PhysicsParameters p = freeBlockParameters(2);
+    p.integrator = "verlet";
+    p.integratorCoeffs.numbers["period"] = 5;
+    TimeStepControl control;
+    auto runFor = [&](CaseState s, int steps) {
+        auto engine = makeHostEngine(8, p);
+        engine->upload(s);
+        for (int n = 0; n < steps; ++n) engine->step(control, 1e9);
+        engine->download(s);
+        return s;
+    };
+    const CaseState start = freeBlock(2, 16, 11), whole = runFor(start, 13);
+    const CaseState atPeriod = runFor(runFor(start, 10), 3), offPeriod = runFor(runFor(start, 8), 5);
+    EXPECT_EQ(atPeriod.step, 13);
+    EXPECT_EQ(atPeriod.position[0], whole.position[0]);
+    EXPECT_EQ(atPeriod.velocity[1], whole.velocity[1]);
+    EXPECT_EQ(atPeriod.density, whole.density);
+    EXPECT_EQ(atPeriod.time, whole.time);
+    EXPECT_NE(offPeriod.velocity[1], whole.velocity[1]);
+    for (std::size_t i = 0; i < whole.fluidCount(); ++i) EXPECT_NEAR(offPeriod.velocity[1][i], whole.velocity[1][i], 0.05);
+}
+
 TEST(Engine, ReproducibleRunToRun) {
     const PhysicsParameters p = freeBlockParameters(2);
     CaseState a = freeBlock(2, 20, 3), b = a;

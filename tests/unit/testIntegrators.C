@@ -1,16 +1,19 @@
 // The integrators' order of accuracy, measured on the real per-particle functors (integrators/RungeKutta2.H,
-// Symplectic.H) driven as the engine drives them (solver/EngineImpl.H: the sort makes the start state, rates,
-// PredictHalfStep, rates at the midpoint, the corrector), with rates that have exact solutions:
+// Symplectic.H, Verlet.H) driven as the engine drives them (solver/EngineImpl.H: the sort makes the start state,
+// rates, and for a two-stage integrator PredictHalfStep and rates at the midpoint, then the corrector), with rates
+// that have exact solutions:
 //   a harmonic well a = -omega^2 x with drho/dt = -lambda rho: the global error at a fixed time falls as dt^2
-//     for position, velocity and density (the symplectic density update rho_n (2 - e)/(2 + e) included);
-//   free fall, a constant: both schemes are exact (the third derivative is zero), to round-off;
-// and the bodies' scalar ODE (advanceHeight) on dy/dt = -k y: second order for both.
+//     for position, velocity and density (the symplectic density update rho_n (2 - e)/(2 + e) included; Verlet
+//     without its periodic first-order step: with it, as dt (one step in `period` is Euler's));
+//   free fall, a constant: every scheme is exact (the third derivative is zero), to round-off;
+// and the bodies' scalar ODE (advanceHeight) on dy/dt = -k y: second order for all.
 #include <gtest/gtest.h>
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 #include "integrators/Integrators.H"
+#include "solver/Parameters.H"
 #include "solver/SortFunctors.H"
 
 using namespace sph;
@@ -50,16 +53,21 @@ struct HostFluid {
     int n;
     std::vector<Packed4<Real>> xRho, uP;
     std::vector<Real> c, rho0, drho;
-    std::array<std::vector<Real>, Dim> x0, u0, a, xLow, xLow0;
+    std::array<std::vector<Real>, Dim> x0, u0, a, xLow, xLow0, uPrevious;
+    std::vector<Real> rhoPrevious;
     std::vector<int> id, idSpare, cell, behindWall, order;
     CellGrid<Real, Dim> grid;
+    std::int64_t steps = 0;   // Time's step count (Verlet's period counts it)
+    int evaluations = 0;      // rate evaluations made
+    bool previousHeld = false;
+    Coefficients integratorCoeffs;
 
     explicit HostFluid(const std::vector<StartState<Dim>>& start) : n(static_cast<int>(start.size())) {
         xRho.resize(n);
         uP.resize(n);
-        for (auto* v : {&c, &rho0, &drho}) v->assign(n, Real(0));
+        for (auto* v : {&c, &rho0, &drho, &rhoPrevious}) v->assign(n, Real(0));
         for (int d = 0; d < Dim; ++d)
-            for (auto* v : {&x0[d], &u0[d], &a[d], &xLow[d], &xLow0[d]}) v->assign(n, Real(0));
+            for (auto* v : {&x0[d], &u0[d], &a[d], &xLow[d], &xLow0[d], &uPrevious[d]}) v->assign(n, Real(0));
         for (auto* v : {&id, &idSpare, &cell, &behindWall, &order}) v->assign(n, 0);
         for (int i = 0; i < n; ++i) {
             Vec<Real, Dim> x, u;
@@ -88,7 +96,10 @@ struct HostFluid {
             v.a[d] = a[d].data();
             v.xLow[d] = xLow[d].data();
             v.xLow0[d] = xLow0[d].data();
+            v.uPrevious[d] = uPrevious[d].data();
         }
+        v.rhoPrevious = rhoPrevious.data();
+        v.order = order.data();
         v.rho0 = rho0.data();
         v.drho = drho.data();
         v.id = id.data();
@@ -124,6 +135,7 @@ struct FreeFall {
 // What EvaluateRates stores, from the current records (the start state, then the midpoint).
 template <class Real, int Dim, class Motion>
 void evaluateRates(HostFluid<Real, Dim>& f, const Motion& m) {
+    ++f.evaluations;
     for (int i = 0; i < f.n; ++i) {
         for (int d = 0; d < Dim; ++d) f.a[d][i] = Real(m.acceleration(d, f.xRho[i].v[d]));
         f.drho[i] = Real(m.densityRate(f.xRho[i].v[3]));
@@ -136,25 +148,42 @@ Tait<Real> water() {
     return Tait<Real>(1000, 1000 * 20.0 * 20.0 / 7, 7, 0);
 }
 
-// The first half of a step as EngineImpl::step takes it: the sort makes the current state the start state
-// (x0, u0, rho0), the rates there, then the predictor to the midpoint.
-template <class Real, int Dim, class Motion>
-void predict(HostFluid<Real, Dim>& f, const Motion& m, double dt) {
+// The start of a step as EngineImpl::step takes it: the sort makes the current state the start state (x0, u0,
+// rho0; for an integrator that keeps the previous state the old start state becomes the previous one first, as
+// EngineImpl::swapSortedSets), and the rates there.
+template <bool keepsPreviousState, class Real, int Dim, class Motion>
+void startStep(HostFluid<Real, Dim>& f, const Motion& m) {
+    if (keepsPreviousState) {
+        std::swap(f.u0, f.uPrevious);
+        std::swap(f.rho0, f.rhoPrevious);
+    }
     const FluidView<Real, Dim> v = f.view();
     const Tait<Real> eos = water<Real>();
     for (int i = 0; i < f.n; ++i) GatherSorted<Real, Dim>{v, f.order.data(), f.idSpare.data(), f.grid}(i);
     for (int i = 0; i < f.n; ++i) LoadStartState<Real, Dim>{v, eos}(i);
     evaluateRates(f, m);
-    for (int i = 0; i < f.n; ++i) PredictHalfStep<Real, Dim>{v, Real(0.5 * dt), eos}(i);
 }
 
-// A whole step: the rates at the midpoint, then the integrator's corrector from the start state.
+// The first half of a two-stage step: the start, then the predictor to the midpoint.
+template <class Real, int Dim, class Motion>
+void predict(HostFluid<Real, Dim>& f, const Motion& m, double dt) {
+    startStep<false>(f, m);
+    for (int i = 0; i < f.n; ++i) PredictHalfStep<Real, Dim>{f.view(), Real(0.5 * dt), water<Real>()}(i);
+}
+
+// A whole step, as EngineImpl::step: the start, for two stages the predictor and the midpoint rates, then the
+// integrator's corrector from the start state.
 template <class Integrator, class Real, int Dim, class Motion>
 void step(HostFluid<Real, Dim>& f, const Motion& m, double dt) {
-    predict(f, m, dt);
-    evaluateRates(f, m);
+    bool firstOrder = !f.previousHeld;
+    if constexpr (Integrator::keepsPreviousState) firstOrder = firstOrder || Integrator::firstOrderAt(f.integratorCoeffs, f.steps);
+    if (Integrator::evaluations == 2) predict(f, m, dt);
+    else startStep<Integrator::keepsPreviousState>(f, m);
+    if (Integrator::evaluations == 2) evaluateRates(f, m);
     const FluidView<Real, Dim> v = f.view();
-    for (int i = 0; i < f.n; ++i) typename Integrator::template Corrector<Real, Dim>{v, Real(dt)}(i);
+    for (int i = 0; i < f.n; ++i) makeCorrector<Integrator>(v, Real(dt), firstOrder)(i);
+    f.previousHeld = true;
+    ++f.steps;
 }
 
 struct Errors {
@@ -162,9 +191,12 @@ struct Errors {
 };
 
 template <class Integrator, class Real, int Dim, class Motion>
-Errors errorsAt(double endTime, int steps, const Motion& m, const std::vector<StartState<Dim>>& start = startStates<Dim>()) {
+Errors errorsAt(double endTime, int steps, const Motion& m, const std::vector<StartState<Dim>>& start = startStates<Dim>(),
+                const Coefficients& coeffs = Coefficients()) {
     HostFluid<Real, Dim> f(start);
+    f.integratorCoeffs = coeffs;
     for (int n = 0; n < steps; ++n) step<Integrator>(f, m, endTime / steps);
+    EXPECT_EQ(f.evaluations, Integrator::evaluations * steps) << Integrator::name;
     Errors e;
     for (int i = 0; i < f.n; ++i) {
         for (int d = 0; d < Dim; ++d) {
@@ -187,11 +219,11 @@ void expectSecondOrder(const std::vector<double>& errors, const std::string& wha
 
 // omega dt = 0.05 .. 0.00625 to t = 1 (two radians): well inside the asymptotic range, far above round-off.
 template <class Integrator, int Dim>
-void expectSecondOrderInTheWell() {
+void expectSecondOrderInTheWell(const Coefficients& coeffs = Coefficients()) {
     const HarmonicWell well{2.0, 0.8};
     std::vector<double> x, u, rho;
     for (int steps : {40, 80, 160, 320}) {
-        const Errors e = errorsAt<Integrator, double, Dim>(1.0, steps, well);
+        const Errors e = errorsAt<Integrator, double, Dim>(1.0, steps, well, startStates<Dim>(), coeffs);
         x.push_back(e.position);
         u.push_back(e.velocity);
         rho.push_back(e.density);
@@ -255,7 +287,8 @@ double heightError(int steps) {
     for (int n = 0; n < steps; ++n) {
         const double before = y;
         y = Integrator::advanceHeight(y, dt, rate, mid);
-        EXPECT_DOUBLE_EQ(mid, before + 0.5 * dt * rate(before)) << Integrator::name;
+        // The rates see the body at the midpoint (two stages) or at the start (one).
+        EXPECT_DOUBLE_EQ(mid, Integrator::evaluations == 2 ? before + 0.5 * dt * rate(before) : before) << Integrator::name;
     }
     return std::abs(y - std::exp(-k));
 }
@@ -279,8 +312,67 @@ TEST(Integrators, SymplecticIsSecondOrderInAHarmonicWell) {
     expectSecondOrderInTheWell<Symplectic, 3>();
 }
 
+// Verlet without the periodic first-order step (a period beyond the run: only the first step is Euler's, which
+// errs by dt^2 once) is second order; the start's Euler step and the leapfrog's second mode do not spoil it.
+TEST(Integrators, VerletIsSecondOrderInAHarmonicWellWithoutItsPeriodicStep) {
+    Coefficients coeffs;
+    coeffs.numbers["period"] = 1e6;
+    expectSecondOrderInTheWell<Verlet, 2>(coeffs);
+    expectSecondOrderInTheWell<Verlet, 3>(coeffs);
+}
+
+// With the periodic first-order step every `period` steps (a fixed share of the steps, 1/period, is Euler's) the
+// global error falls as dt: first order, with 1/period of Euler's constant. Measured slopes (40..320 steps, period
+// 40): position 1.0-1.1, velocity 1.0-1.1, density 1.0.
+TEST(Integrators, VerletWithItsPeriodicStepIsFirstOrderWithASmallConstant) {
+    const HarmonicWell well{2.0, 0.8};
+    Coefficients every40, every1;
+    every40.numbers["period"] = 40;
+    every1.numbers["period"] = 1;   // Euler every step
+    std::vector<double> x;
+    for (int steps : {40, 80, 160, 320}) {
+        const Errors verlet = errorsAt<Verlet, double, 2>(1.0, steps, well, startStates<2>(), every40);
+        const Errors euler = errorsAt<Verlet, double, 2>(1.0, steps, well, startStates<2>(), every1);
+        x.push_back(verlet.velocity);
+        EXPECT_LT(verlet.velocity, 0.2 * euler.velocity) << steps << " steps";
+        EXPECT_LT(verlet.position, 0.2 * euler.position) << steps << " steps";
+    }
+    for (std::size_t k = 0; k + 1 < x.size(); ++k) EXPECT_NEAR(std::log2(x[k] / x[k + 1]), 1.0, 0.3) << "halving " << k;
+}
+
+// The periodic step is at Time's step counts that are multiples of the period (step 0 included), and it is Euler's:
+// one step from a known state with period 1 is u + dt a, rho + dt drho, x + dt u + dt^2/2 a exactly.
+TEST(Integrators, VerletPeriodicStepIsFirstOrderAtMultiplesOfThePeriod) {
+    Coefficients c;
+    c.numbers["period"] = 40;
+    EXPECT_TRUE(Verlet::firstOrderAt(c, 0));
+    EXPECT_FALSE(Verlet::firstOrderAt(c, 1));
+    EXPECT_FALSE(Verlet::firstOrderAt(c, 39));
+    EXPECT_TRUE(Verlet::firstOrderAt(c, 80));
+    EXPECT_TRUE(Verlet::firstOrderAt(Coefficients(), std::int64_t(Verlet::defaultPeriod)));
+    const HarmonicWell well{2.0, 0.8};
+    const double dt = 0.01;
+    const std::vector<StartState<2>> start = startStates<2>();
+    HostFluid<double, 2> euler(start);
+    step<Verlet>(euler, well, dt);   // the first step is first order whatever the period
+    for (int i = 0; i < euler.n; ++i) {
+        const StartState<2>& s = start[i];
+        for (int d = 0; d < 2; ++d) {
+            const double a = well.acceleration(d, s.x[d]);
+            EXPECT_DOUBLE_EQ(euler.velocity(i, d), s.u[d] + dt * a);
+            EXPECT_DOUBLE_EQ(euler.position(i, d), s.x[d] + dt * (s.u[d] + 0.5 * dt * a));
+        }
+        EXPECT_DOUBLE_EQ(euler.density(i), s.rho + dt * well.densityRate(s.rho));
+    }
+    // The second step is the leapfrog from the first's start: u_2 = u_0 + 2 dt a_1.
+    std::vector<double> x1(euler.n);
+    for (int i = 0; i < euler.n; ++i) x1[i] = euler.position(i, 0);
+    step<Verlet>(euler, well, dt);
+    for (int i = 0; i < euler.n; ++i) EXPECT_DOUBLE_EQ(euler.velocity(i, 0), start[i].u[0] + 2 * dt * well.acceleration(0, x1[i]));
+}
+
 // Exact to round-off: 37 steps of positions about 1 m and velocities about 9 m/s, a few 1e-16 each (1e-15 seen).
-TEST(Integrators, FreeFallIsExactForBothSchemes) {
+TEST(Integrators, FreeFallIsExactForEveryScheme) {
     auto expectExact = [](const Errors& e, const std::string& what) {
         EXPECT_LT(e.position, 1e-13) << what;
         EXPECT_LT(e.velocity, 1e-13) << what;
@@ -290,12 +382,15 @@ TEST(Integrators, FreeFallIsExactForBothSchemes) {
     expectExact(freeFallErrors<RungeKutta2, double, 3>(), "rungeKutta2 3D");
     expectExact(freeFallErrors<Symplectic, double, 2>(), "symplectic 2D");
     expectExact(freeFallErrors<Symplectic, double, 3>(), "symplectic 3D");
+    expectExact(freeFallErrors<Verlet, double, 2>(), "verlet 2D");   // its first step, Euler's, too
+    expectExact(freeFallErrors<Verlet, double, 3>(), "verlet 3D");
 }
 
 // In float the creeping fall 4 m out is exact to the velocity's round-off (|u| < 1e-2 m/s: at most 2.3e-10 a
 // step, 37 steps, over 0.9 s; 3e-9 seen), far below the 4.8e-7 m a float position holds there.
 TEST(Integrators, FloatCreepingFallFarOutIsExactToRoundOff) {
-    for (const Errors& e : {creepingFarOutErrors<RungeKutta2, float, 2>(), creepingFarOutErrors<Symplectic, float, 3>()}) {
+    for (const Errors& e : {creepingFarOutErrors<RungeKutta2, float, 2>(), creepingFarOutErrors<Symplectic, float, 3>(),
+                            creepingFarOutErrors<Verlet, float, 2>()}) {
         EXPECT_LT(e.velocity, 2e-8);
         EXPECT_LT(e.position, 2e-8);
     }
@@ -315,9 +410,11 @@ TEST(Integrators, BodyHeightStepIsEachHeadersScheme) {
     double mid = 0;
     EXPECT_NEAR(RungeKutta2::advanceHeight(y, dt, rate, mid), y * (1 - kdt + 0.5 * kdt * kdt), 1e-15);
     EXPECT_NEAR(Symplectic::advanceHeight(y, dt, rate, mid), y * (1 - 0.5 * kdt) / (1 + 0.5 * kdt), 1e-15);
+    EXPECT_NEAR(Verlet::advanceHeight(y, dt, rate, mid), y * (1 - kdt + 0.5 * kdt * kdt), 1e-15);   // Heun = Taylor here
 }
 
-TEST(Integrators, BodyHeightIsSecondOrderForBothSchemes) {
+TEST(Integrators, BodyHeightIsSecondOrderForEveryScheme) {
     expectSecondOrderHeight<RungeKutta2>();
     expectSecondOrderHeight<Symplectic>();
+    expectSecondOrderHeight<Verlet>();
 }

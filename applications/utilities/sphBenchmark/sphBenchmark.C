@@ -5,20 +5,25 @@ Application
 Description
     Speed of the solver on a case's geometry at several resolutions, precisions, backends and thread
     counts: builds the particles in memory (as sphMakeCase would, nothing is written to the case),
-    times a number of RK2 steps, and prints a table (and writes a CSV) of wall time, ms per step,
+    times a number of steps of the case's integrator (or of each -integrator), and prints a table (and writes a CSV) of wall time, ms per step,
     particle-steps per second, ms per step per million particles, pair interactions per second and
-    memory per particle. A benchmark program, not a test.
+    memory per particle. With -scene damBreakDualSPHysics instead of a case: issue 20's dam break (DualSPHysics'
+    CaseDambreak, dp 0.02, to 0.2 s, h/dp 1.3 and 1.732) run to its end for each integrator (default rungeKutta2
+    and verlet): steps, wall time, force evaluations per second and simulated seconds per wall second.
+    A benchmark program, not a test.
 
 Usage
     sphBenchmark -case dir [-dp 0.02,0.01] [-precision float,double] [-backend cpu,cuda]
-                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-steps 200] [-csv file]
+                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-integrator rungeKutta2,verlet]
+                 [-steps 200] [-csv file]
+    sphBenchmark -scene damBreakDualSPHysics [-integrator rungeKutta2,verlet] [-precision float] [-threads 2] [-csv file]
 \*---------------------------------------------------------------------------*/
 #include "caseio/ArgList.H"
 #include "core/FatalError.H"
 #include "solver/Benchmark.H"
 
 static int sphBenchmark(int argc, char** argv) {
-    const sph::ArgList args(argc, argv, "Times RK2 steps of a case's geometry; prints a table and writes a CSV.",
+    const sph::ArgList args(argc, argv, "Times steps of a case's geometry, or a built-in scene to its end; prints a table and writes a CSV.",
                             {{"dp", "list", "Particle spacings, comma-separated (default: the dictionary's)"},
                              {"precision", "list", "float,double (default both)"},
                              {"backend", "list", "cpu,cuda (default: cpu, and cuda when a device is present)"},
@@ -26,6 +31,8 @@ static int sphBenchmark(int argc, char** argv) {
                              {"cellsPerSupport", "list", "Neighbour-grid cells across the support, 1 and/or 2 (default: sphSchemes)"},
                              {"chunk", "list", "Candidates tested before their pairs run, 1 to 32 (default: sphSchemes)"},
                              {"rows", "list", "Rows of cells: full, sphere (cut to the support; default: sphSchemes)"},
+                             {"integrator", "list", "Integrators, comma-separated (default: sphSchemes; -scene: rungeKutta2,verlet)"},
+                             {"scene", "name", "A built-in scene instead of the case: damBreakDualSPHysics (issue 20)"},
                              {"steps", "n", "Timed steps per configuration (default 200)"},
                              {"csv", "file", "Append the rows to this CSV file"}});
     sph::BenchmarkOptions o;
@@ -43,6 +50,8 @@ static int sphBenchmark(int argc, char** argv) {
             if (cut < 0) throw sph::FatalError("-rows: expected full or sphere, got '" + w + "'");
             o.cutRows.push_back(cut);
         }
+    if (args.found("integrator")) o.integrators = sph::parseWords(args.value("integrator"));
+    if (args.found("scene")) o.scene = args.value("scene");
     if (args.found("steps")) o.steps = static_cast<int>(args.scalar("steps"));
     if (args.found("csv")) o.csv = args.value("csv");
     return sph::runBenchmark(o);
