@@ -16,9 +16,9 @@
 // Edges and corners: a box's edge and corner particles carry the normalised sum of their faces' normals (2 or 3
 // equal components, the rest zero). Pushing along that diagonal normal (as this code did until issue 18) breaks
 // the partition of unity of both faces where they meet: at a concave corner (a tank's) the push on a particle
-// sliding down the end wall into the floor corner fell to about half, diagonal and weaker (R at a larger psi), and
-// a particle was squeezed through the end wall; at a convex corner (a body's) the 3D tangent axes coincided for
-// (-1, -1, 1)/sqrt(3) and the x-z edges, so the corner reached along its whole tangent plane and flagged fluid far
+// sliding down the end wall into the floor corner was diagonal and weaker (R at a larger psi; issue 18 reports a
+// particle squeezed through an end wall at its floor corner); at a convex corner (a body's) the 3D tangent axes
+// coincided for (-1, -1, 1)/sqrt(3) and the x-z edges, so the corner reached along its whole tangent plane and flagged fluid far
 // in front of the box as behind it. So an edge or corner particle is the end point of the lattice of each face it
 // belongs to: along each of its axes k it pushes as that face's particle would,
 //   f_k = sign(n_k) e_k R(d_k sign(n_k)) prod_{j != k} P(d_j) strength(psi = d_k sign(n_k), u_perp = u_k sign(n_k)),
