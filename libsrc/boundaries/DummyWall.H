@@ -42,13 +42,15 @@ struct DummyWall {
 
     bool noSlip;
     Real support2;
-    Real lateral2;   // Dim (dp/2)^2: a fluid particle behind a wall particle within this of its normal line
+    Real halfSpacing;   // dp/2
+    Real lateral2;      // Dim (dp/2)^2: a fluid particle behind a wall particle within this of its normal line
 
     static bool noSlipOf(const PhysicsParameters& p) { return p.boundaryCoeffs.word("slip", "freeSlip") == "noSlip"; }
 
     DummyWall() = default;
     explicit DummyWall(const PhysicsParameters& p)
         : noSlip(noSlipOf(p)), support2(Real(p.supportRadius() * p.supportRadius())),
+          halfSpacing(Real(0.5 * p.dp)),
           lateral2(Real(0.25 * Dim * p.dp * p.dp)) {}
     static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) {
         coeffs.checkKeys({"slip"});
@@ -121,9 +123,11 @@ struct DummyWall {
     };
 
     // The wall particle k as the fluid particle pi's neighbour (pi at xg in the group's frame): the fluid pair's
-    // terms without density diffusion. Returns true when pi is behind the wall particle: on its far side
-    // (against its normal) and within sqrt(Dim) dp/2 of its normal line (the half-diagonal of a lattice cell, so
-    // that no point behind the first layer slips between its particles), i.e. past the first layer's centres.
+    // terms without density diffusion. Returns true when pi is behind the wall particle: more than dp/2 on its far
+    // side (against its normal) and within sqrt(Dim) dp/2 of its normal line (the half-diagonal of a lattice cell,
+    // so that no point slips between a layer's particles), i.e. a spacing past the wall's surface, as the
+    // repulsive wall's crossing. A particle of a thin film running up a wall, where the pressure that holds it
+    // off is near zero, can reach the first layer and come back (measured: 2D column collapse, dp 0.005).
     template <class Pair, class Particle>
     SPH_HD SPH_INLINE bool interact(const Pair& pair, const Particle& pi, const Vec<Real, Dim>& xg, const Vec<Real, Dim>&,
                                     const SolidView<Real, Dim>& s, int k, Real, Real& densitySum,
@@ -140,7 +144,7 @@ struct DummyWall {
         Real noDiffusion = Real(0);
         pair.template accumulate<false>(pi, pw, rij, r2, densitySum, noDiffusion, acceleration);
         const Real psi = dot(rij, load<Real, Dim>(s.normal, k));
-        return psi < Real(0) && r2 - psi * psi < lateral2;
+        return psi < -halfSpacing && r2 - psi * psi < lateral2;
     }
 };
 

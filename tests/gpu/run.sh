@@ -12,7 +12,9 @@
 #   compare:  a change against earlier builds (build-gpu-variants/*.tar.xz): every build's 3D float 1M and 2D
 #             21881 rows, the GPU and application tests, the other builds' float GPU tests, every build's 3D
 #             float 4M and double 1M rows, and this build's kernel times (about 3-5 min with 5 variants);
-#   stress:   runStress full on the GPU.
+#   stress:   runStress full on the GPU;
+#   features: the builds against each other (3D float 1M), the repulsive and dummy boundaries and RK2 and Verlet at
+#             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min).
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
 # results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
 set -u -o pipefail
@@ -46,10 +48,10 @@ gpuTests() {
 }
 appTests() {
   say "application and bad-input tests on the cuda backend"
-  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*:FunctionObjects.*:Warnings.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*:FunctionObjects.*:Warnings.*:Probes.*:DummyWall.*:Solids.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
-[ "$mode" = accuracy ] || [ "$mode" = compare ] || gpuTests
+[ "$mode" = accuracy ] || [ "$mode" = compare ] || [ "$mode" = features ] || gpuTests
 [ "$mode" = quick ] || [ "$mode" = perf ] && appTests
 
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
@@ -148,6 +150,30 @@ if [ "$mode" = compare ]; then   # the target's row and the launch-bound 2D row 
   compareBase -case $db -dp 0.00423 -backend cuda -precision double -steps 200
   kernelTimes
   say "done (compare)"
+  exit 0
+fi
+
+if [ "$mode" = features ]; then
+  # The earlier builds read no function objects: the tutorial's controlDict without its `functions`.
+  plain=/tmp/damBreak3D-plain
+  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
+  python3 -c "import re,sys; p=sys.argv[1]; s=open(p).read(); open(p,'w').write(re.sub(r'\nfunctions\n\{.*?\n\}\n', '\n', s, flags=re.S))" "$plain/system/controlDict"
+  compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
+  say "boundaries at 1M fluid, float, 200 steps: repulsive (the tutorial) against dummy (the same case)"
+  dummy=/tmp/damBreak3D-dummy
+  rm -rf "$dummy" && cp -r $db "$dummy" && rm -rf "$dummy"/[0-9]* "$dummy"/log.* "$dummy"/constant/particleProperties
+  sed -i "s/^boundary .*/boundary        dummy;/" "$dummy/system/sphSchemes"
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200
+  bench 60 -case "$dummy" -dp 0.00423 -backend cuda -precision float -steps 200
+  say "integrators at 1M fluid, float, 200 steps"
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
+  gpuTests
+  appTests
+  fullRuns float
+  bench 60 -case $db -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet
+  bench 60 -case "$dummy" -dp 0.00266 -backend cuda -precision float -steps 200
+  say "done (features)"
   exit 0
 fi
 

@@ -125,14 +125,14 @@ TEST(DummyWall, ParticleInsideTheFloorIsCaught) {
     const double dp = 0.02;
     writeDummyTank(dir.path, dp, 0.4, 0.2, 0.05, 0.05);
     ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
-    // One fluid particle moved a dp into the floor, between the first and the second layer.
+    // One fluid particle moved 1.2 dp into the floor, 0.7 dp past the first layer's centres.
     CaseState s = readStateFile(dir.path + "/0/particles.bin");
     std::size_t moved = 0;
     for (std::size_t i = 0; i < s.fluidCount(); ++i)
         if (s.position[1][i] < s.position[1][moved] || (s.position[1][i] == s.position[1][moved] && s.position[0][i] > 0.1 &&
                                                         s.position[0][moved] < 0.1))
             moved = i;
-    s.position[1][moved] = -dp;
+    s.position[1][moved] = -1.2 * dp;
     writeStateFile(dir.path + "/0/particles.bin", s);
     const RunResult r = runApp("sphSolve", "-case " + dir.path);
     EXPECT_EQ(r.exitCode, 3) << r.output;
