@@ -80,6 +80,9 @@ struct DummyWall {
         Kernel kernel;
         Tait<Real> eos;
         DummyWall wall;
+        // Null in a step (the fluid is in cell order); between steps the binning of the current positions, whose
+        // sorted position s holds particle order[s] (EngineImpl::boundaryForces).
+        const int* order = nullptr;
 
         SPH_HD void operator()(int index) const {
             const int k = first + index;
@@ -89,7 +92,8 @@ struct DummyWall {
             int c[Dim];
             grid.coords(xw, c);
             grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
-                for (int j = begin; j < end; ++j) {
+                for (int sorted = begin; sorted < end; ++sorted) {
+                    const int j = order ? order[sorted] : sorted;
                     const Packed4<Real> xRho = loadRecord(f.xRho, j);
                     const Vec<Real, Dim> r = xw - vectorPart<Real, Dim>(xRho);
                     const Real r2 = dot(r, r);

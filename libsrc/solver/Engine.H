@@ -39,6 +39,12 @@ struct PointSums {
     std::array<double, 3> velocity{};   // Dim components
 };
 
+// The force and moment (about a given centre) the fluid exerts on one boundary group: the fixed walls and solids, or
+// one moving body (solver/BoundaryForces.H). 2D: the force's z and the moment's x and y are 0.
+struct BoundaryForce {
+    std::array<double, 3> force{}, moment{};
+};
+
 class Engine {
 public:
     virtual ~Engine() = default;
@@ -69,6 +75,10 @@ public:
     // fluid is binned by its current positions first (one pass and one sort of it), so any state between steps
     // will do, the state after upload() included; the state itself is left as it was.
     virtual std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) = 0;
+    // The fluid's force and moment about centreOfRotation on each boundary group: [0] the fixed walls and solids,
+    // [1 + b] moving body b. Reduced where the particles are (a few numbers per 64 fluid particles come back); any
+    // state between steps will do, and it is left as it was.
+    virtual std::vector<BoundaryForce> boundaryForces(const std::array<double, 3>& centreOfRotation) = 0;
     virtual double time() const = 0;
     virtual std::string describe() const = 0;   // backend, precision, template choices
     virtual std::size_t deviceBytes() const = 0;   // memory held for particle data

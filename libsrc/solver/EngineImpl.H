@@ -8,6 +8,7 @@
 #include <sstream>
 #include <utility>
 #include "backends/HostBackend.H"
+#include "solver/BoundaryForces.H"
 #include "bodies/BodyMotion.H"
 #include "core/FatalError.H"
 #include "solver/Engine.H"
@@ -281,8 +282,7 @@ public:
     std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
         std::vector<PointSums> result(points.size());
         if (points.empty()) return result;
-        B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
-        B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
+        binByCurrentPositions();
         constexpr int width = sampleWidth<Dim>;
         std::vector<Real> xs(std::max(points.size() * Dim, samplePoints_.size()));
         for (std::size_t k = 0; k < points.size(); ++k)
@@ -306,12 +306,52 @@ public:
         return result;
     }
 
+    // ---- Boundary forces (Engine::boundaryForces, solver/BoundaryForces.H) ----------------------------------------
+    // The state between steps is made what a rates evaluation would see: each particle's pressure from its current
+    // density (the corrector leaves the midpoint's), and for a boundary kind that carries pressure the wall state
+    // extrapolated from the fluid as it is now, through the binning of its current positions (as sample()). The
+    // next step's sort and extrapolation rewrite all of it from the same state, so the run is unchanged.
+    // Cost a call: one pass, and with dummy walls one binning of the fluid and the wall extrapolation; then one pass
+    // over the fluid's boundary neighbours; s.groups x 6 doubles per 64 fluid particles come back (about 0.2 B a
+    // particle and group on the device, not in deviceBytes).
+    std::vector<BoundaryForce> boundaryForces(const std::array<double, 3>& centre) override {
+        B::forEach(n_, CurrentEquationOfState<Real, Dim>{view(), eos_});
+        const int* order = nullptr;
+        if constexpr (S::Boundary::carriesPressure) {
+            binByCurrentPositions();
+            order = order_.data();
+        }
+        const SolidView<Real, Dim> solids = solidsAt(bodyHeight_, order);
+        const int items = (n_ + forceChunk - 1) / forceChunk, width = solids.groups * forceWidth;
+        if (forceSums_.size() < std::size_t(items) * width) forceSums_.resize(std::size_t(items) * width);
+        BoundaryForceSums<Real, Dim, S> sums{view(), solids, pair_, wall_, {centre[0], centre[1], centre[2]},
+                                             params_.mass, forceSums_.data()};
+        B::forEach(items, sums);
+        std::vector<double> host;
+        B::download(forceSums_, host);
+        std::vector<BoundaryForce> result(solids.groups);
+        for (int item = 0; item < items; ++item)
+            for (int g = 0; g < solids.groups; ++g)
+                for (int d = 0; d < 3; ++d) {
+                    result[g].force[d] += host[std::size_t(item) * width + g * forceWidth + d];
+                    result[g].moment[d] += host[std::size_t(item) * width + g * forceWidth + 3 + d];
+                }
+        return result;
+    }
+
 private:
+    // The fluid binned by its current positions into cell_, order_, cellStart_ (sorted position s holds particle
+    // order_[s]), which nothing reads between steps and the next sort rewrites from the same positions.
+    void binByCurrentPositions() {
+        B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
+        B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
+    }
+
     Array<Real> samplePoints_;
-    Array<double> sampleSums_;
+    Array<double> sampleSums_, forceSums_;
 
 public:
-    // ---- end of sampling --------------------------------------------------------------------------------------
+    // ---- end of sampling and boundary forces -------------------------------------------------------------------
 
     double time() const override { return time_; }
 
@@ -398,7 +438,8 @@ private:
 
     // The boundary particles with the bodies at these heights; a boundary kind that carries pressure gets its
     // wall particles' state from the fluid as it is now (boundaries/DummyWall.H), one launch per group.
-    SolidView<Real, Dim> solidsAt(const std::vector<double>& heights) {
+    // order: null in a step (the fluid in cell order), else the binning of binByCurrentPositions().
+    SolidView<Real, Dim> solidsAt(const std::vector<double>& heights, const int* order = nullptr) {
         SolidView<Real, Dim> s = solidView_;
         Vec<Real, Dim> acceleration[maxSolidGroups] = {};
         for (std::size_t b = 0; b < heights.size(); ++b) {
@@ -420,7 +461,7 @@ private:
                 if (groupCount_[g] > 0)
                     B::forEach(groupCount_[g], Extrapolation{view(), grid_, cellStart_.data(), s, s.group[g],
                                                              gravity_ - acceleration[g], groupFirst_[g], pair_.kernel,
-                                                             eos_, wall_});
+                                                             eos_, wall_, order});
         }
         return s;
     }

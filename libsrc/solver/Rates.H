@@ -9,6 +9,41 @@
 
 namespace sph {
 
+// Fluid particle j's current state as the pair terms take it.
+template <class Real, int Dim, class S>
+SPH_HD SPH_INLINE typename FluidPair<Real, Dim, S>::Particle fluidParticle(const FluidView<Real, Dim>& f, int j) {
+    const Packed4<Real> xRho = loadRecord(f.xRho, j), uP = loadRecord(f.uP, j);
+    typename FluidPair<Real, Dim, S>::Particle q;
+    q.x = vectorPart<Real, Dim>(xRho);
+    q.u = vectorPart<Real, Dim>(uP);
+    q.rho = xRho.v[3];
+    q.p = uP.v[3];
+    q.c = f.soundSpeed(uP, j);
+    return q;
+}
+
+// Calls visit(group, xg, ug, depthEps, k) for every boundary particle k of every group near a fluid particle at x
+// with velocity u: xg and ug are its position and velocity in the group's frame. The rates loop (below) and the
+// boundary forces (solver/BoundaryForces.H) both visit the boundary this way, in the same order.
+// Fixed walls hold back the hydrostatic pressure, so their strength follows the depth (eps(z));
+// a moving body drives the fluid and must not sink through the surface layer: full strength.
+template <class Real, int Dim, class Wall, class Visit>
+SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, const Wall& wall, const Vec<Real, Dim>& x,
+                                                const Vec<Real, Dim>& u, const Visit& visit) {
+    const Real wallEps = wall.depthFactor(x);
+    for (int g = 0; g < s.groups; ++g) {
+        const Real depthEps = g == 0 ? wallEps : Real(1);
+        const SolidGroupView<Real, Dim>& group = s.group[g];
+        const Vec<Real, Dim> xg = x - group.displacement;
+        const Vec<Real, Dim> ug = u - group.velocity;
+        int cg[Dim];
+        group.grid.coords(xg, cg);
+        group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
+            for (int k = begin; k < end; ++k) visit(g, xg, ug, depthEps, k);
+        });
+    }
+}
+
 // Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the boundary's force).
 template <class Real, int Dim, class S>
 struct EvaluateRates {
@@ -25,16 +60,7 @@ struct EvaluateRates {
 
     using Particle = typename FluidPair<Real, Dim, S>::Particle;
 
-    SPH_HD SPH_INLINE Particle particle(int j) const {
-        const Packed4<Real> xRho = loadRecord(f.xRho, j), uP = loadRecord(f.uP, j);
-        Particle q;
-        q.x = vectorPart<Real, Dim>(xRho);
-        q.u = vectorPart<Real, Dim>(uP);
-        q.rho = xRho.v[3];
-        q.p = uP.v[3];
-        q.c = f.soundSpeed(uP, j);
-        return q;
-    }
+    SPH_HD SPH_INLINE Particle particle(int j) const { return fluidParticle<Real, Dim, S>(f, j); }
 
     SPH_HD void operator()(int i) const {
         const Particle pi = particle(i);
@@ -77,22 +103,10 @@ struct EvaluateRates {
             }
         }, cutRows, pi.x);
 
-        // Fixed walls hold back the hydrostatic pressure, so their strength follows the depth (eps(z));
-        // a moving body drives the fluid and must not sink through the surface layer: full strength.
-        const Real wallEps = wall.depthFactor(pi.x);
         bool behind = false;
-        for (int g = 0; g < s.groups; ++g) {
-            const Real depthEps = g == 0 ? wallEps : Real(1);
-            const SolidGroupView<Real, Dim>& group = s.group[g];
-            const Vec<Real, Dim> xg = pi.x - group.displacement;
-            const Vec<Real, Dim> ug = pi.u - group.velocity;
-            int cg[Dim];
-            group.grid.coords(xg, cg);
-            group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
-                for (int k = begin; k < end; ++k)
-                    behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, acceleration);
-            });
-        }
+        forEachBoundaryNeighbour(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
+            behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, acceleration);
+        });
 
         acceleration += gravity;
         f.behindWall[i] = behind;

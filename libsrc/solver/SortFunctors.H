@@ -52,4 +52,17 @@ struct LoadStartState {
     }
 };
 
+// The pressure and sound speed of each particle's current density: between steps, where the corrector left the
+// midpoint's in the record (the next sort evaluates them again from the same density, so this changes nothing
+// that step reads).
+template <class Real, int Dim>
+struct CurrentEquationOfState {
+    FluidView<Real, Dim> f;
+    Tait<Real> eos;
+    SPH_HD void operator()(int i) const {
+        const Real rho = f.density(i);
+        f.storeVelocityAndState(i, f.velocity(i), eos.pressure(rho), eos.soundSpeed(rho));
+    }
+};
+
 } // namespace sph

@@ -1,0 +1,92 @@
+// forces (OpenFOAM's name and keywords): the force and moment the fluid exerts on boundary groups,
+//     functions { f { type forces; executeInterval 1; bodies (box); walls yes; CofR (0 0 0); } }
+// bodies: moving bodies by their names in sphMakeCaseDict's bodies; walls: the fixed walls and solids together (one
+// group: the engine does not tell them apart); at least one of the two. CofR: the fixed point the moments are
+// taken about ((x y) or (x y z); default the origin; it does not follow a moving body). One file,
+// postProcessing/<name>/<startTime>/forces.dat: time, step, then per group Fx Fy [Fz] (N; in 2D N per metre of
+// depth) and Mz in 2D, Mx My Mz in 3D (N m). The engine sums the rates loop's boundary terms where the particles
+// are (Engine::boundaryForces, solver/BoundaryForces.H): pressure and viscosity together.
+#include <algorithm>
+#include <array>
+#include <memory>
+#include "dictionary/Dictionary.H"
+#include "functionObjects/FunctionObject.H"
+#include "functionObjects/PointList.H"
+#include "functionObjects/SeriesFile.H"
+#include "solver/Engine.H"
+
+namespace sph {
+
+namespace {
+
+class Forces : public FunctionObject {
+public:
+    Forces(const std::string& name, const Dictionary& dict, const RunStart& start)
+        : FunctionObject(name), dim_(start.physics.dimension), centre_(readCentre(dict, dim_)) {
+        std::vector<std::string> labels;
+        if (dict.boolean("walls", false)) {
+            groups_.push_back(0);
+            labels.push_back("walls");
+        }
+        const std::vector<BodyMotion>& bodies = start.physics.bodies;
+        for (const std::string& body : dict.found("bodies") ? dict.wordList("bodies") : std::vector<std::string>{}) {
+            const auto at = std::find_if(bodies.begin(), bodies.end(), [&](const BodyMotion& b) { return b.name == body; });
+            if (at == bodies.end()) {
+                std::string known;
+                for (const BodyMotion& b : bodies) known += (known.empty() ? "" : ", ") + b.name;
+                dict.fail("bodies", "no moving body '" + body + "' in this case (its bodies: " +
+                                        (known.empty() ? std::string("none") : known) + ")");
+            }
+            groups_.push_back(1 + static_cast<int>(at - bodies.begin()));
+            labels.push_back(body);
+        }
+        if (groups_.empty()) dict.fail(dict.found("bodies") ? "bodies" : "walls", "expected `bodies (NAMES);` or `walls yes;`");
+        std::vector<std::string> columns;
+        for (const std::string& label : labels) {
+            for (int d = 0; d < dim_; ++d) columns.push_back(std::string("F") + "xyz"[d] + "(" + label + ")");
+            for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) columns.push_back(std::string("M") + "xyz"[d] + "(" + label + ")");
+        }
+        series_ = std::make_unique<SeriesFile>(start, name,
+                                               "forces " + name + ": the fluid's force (N" + (dim_ == 2 ? "/m" : "") +
+                                                   ") and moment about CofR " + pointText(centre_, dim_) + " (N m" +
+                                                   (dim_ == 2 ? "/m" : "") + ") on each group, pressure and viscosity",
+                                               columns, "forces");
+    }
+
+    void execute(Engine& engine, std::int64_t step, double time) override {
+        const std::vector<BoundaryForce> all = engine.boundaryForces(centre_);
+        std::vector<double> values;
+        for (const int g : groups_) {
+            for (int d = 0; d < dim_; ++d) values.push_back(all[g].force[d]);
+            for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) values.push_back(all[g].moment[d]);
+        }
+        series_->write(time, step, values);
+    }
+
+private:
+    // (x y) or (x y z) in 2D (OpenFOAM writes three), (x y z) in 3D.
+    static std::array<double, 3> readCentre(const Dictionary& dict, int dim) {
+        std::array<double, 3> c{};
+        if (!dict.found("CofR")) return c;
+        const std::vector<Token>& t = dict.tokens("CofR");
+        const int n = dim == 2 && t.size() == 1 && t[0].items.size() == 3 ? 3 : dim;
+        const std::vector<double> v = dict.vector("CofR", n);
+        std::copy(v.begin(), v.end(), c.begin());
+        return c;
+    }
+
+    int dim_;
+    std::array<double, 3> centre_;
+    std::vector<int> groups_;   // engine groups: 0 the walls, 1 + b body b
+    std::unique_ptr<SeriesFile> series_;
+};
+
+std::unique_ptr<FunctionObject> makeForces(const std::string& name, const Dictionary& dict, const RunStart& start) {
+    return std::make_unique<Forces>(name, dict, start);
+}
+
+const FunctionObjectTable::Add addForces("forces", makeForces, {"bodies", "walls", "CofR"});
+
+} // namespace
+
+} // namespace sph

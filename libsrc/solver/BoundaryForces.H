@@ -1,0 +1,52 @@
+// The force and moment the fluid exerts on each boundary group (the fixed walls and solids: group 0; each moving
+// body: 1..), as the action-reaction sum of the rates loop's boundary terms:
+//     F_g = - sum_i m a_i,g,   M_g = sum over the pairs (i, k) of (x_k - C) x (- m a_ik)
+// where a_ik is the acceleration boundary particle k of group g gives fluid particle i in the rates loop
+// (wall.interact, solver/Rates.H: the repulsive force, or the dummy wall's pair terms, pressure and viscosity
+// together) and x_k the boundary particle's position now. One work item sums forceChunk consecutive fluid
+// particles in double and writes its partial sums; the host adds the items' sums (EngineImpl::boundaryForces):
+// the backends' forEach and download only, so both run this one source.
+#pragma once
+#include "solver/Rates.H"
+
+namespace sph {
+
+constexpr int forceWidth = 6;     // a group's Fx Fy Fz Mx My Mz (2D: Fz, Mx and My stay 0)
+constexpr int forceChunk = 64;    // fluid particles a work item sums
+
+template <class Real, int Dim, class S>
+struct BoundaryForceSums {
+    FluidView<Real, Dim> f;
+    SolidView<Real, Dim> s;
+    FluidPair<Real, Dim, S> pair;
+    typename S::Boundary wall;
+    double centre[3];
+    double mass;
+    double* sums;   // s.groups * forceWidth numbers an item
+
+    SPH_HD void operator()(int item) const {
+        double* out = sums + item * s.groups * forceWidth;
+        for (int w = 0; w < s.groups * forceWidth; ++w) out[w] = 0;
+        const int last = (item + 1) * forceChunk < f.n ? (item + 1) * forceChunk : f.n;
+        for (int i = item * forceChunk; i < last; ++i) {
+            const auto pi = fluidParticle<Real, Dim, S>(f, i);
+            forEachBoundaryNeighbour(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
+                Vec<Real, Dim> a = Vec<Real, Dim>::zero();
+                Real densitySum = Real(0);
+                wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, a);
+                double F[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+                for (int d = 0; d < Dim; ++d) {
+                    F[d] = -mass * double(a[d]);
+                    r[d] = double(s.x[d][k]) + double(s.group[g].displacement[d]) - centre[d];
+                }
+                double* o = out + g * forceWidth;
+                for (int d = 0; d < 3; ++d) o[d] += F[d];
+                o[3] += r[1] * F[2] - r[2] * F[1];
+                o[4] += r[2] * F[0] - r[0] * F[2];
+                o[5] += r[0] * F[1] - r[1] * F[0];
+            });
+        }
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,109 @@
+// forces (functionObjects/Forces.C, Engine::boundaryForces): a block held in mid-water (a moving body whose law
+// does not move it: scottRussell with A 0) in a still tank. The fluid lifts it by its buoyancy rho0 g V and leans on
+// nothing sideways (the tank is symmetric about the block); the walls and the block together carry the fluid's
+// weight. Both boundary kinds; the figures are printed (NOTES).
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+#include "FunctionObjectSupport.H"
+#include "caseio/StateFile.H"
+
+using namespace sphtest;
+
+namespace {
+
+const double dp = 0.02, width = 0.4, depth = 0.3, g = 9.81, rho0 = 1000;
+// 1e-4 m inside the fluid lattice's lines: sphMakeCase leaves out the fluid within dp/2 of a body's surface, the
+// points exactly dp/2 from it included, so faces on the lines would leave a gap of 3 dp/2 (and a fluid that falls
+// into it); inset, the fluid's cells end at the block's faces (to 1e-4 m) as they do at a wall.
+const double blockMin[2] = {0.1601, 0.0801}, blockMax[2] = {0.2399, 0.1599};
+const double settled = 0.5, endTime = 1.5;   // the mean is taken over [settled, endTime], every step
+
+void writeBlockTank(const std::string& c, bool dummy, double endTime) {
+    writeTankCase(c, dp, width, depth, endTime, endTime);
+    if (dummy) {
+        std::string schemes = readFile(c + "/system/sphSchemes");
+        schemes.replace(schemes.find("boundary repulsive;"), 19, "boundary dummy;");
+        writeFile(c + "/system/sphSchemes", schemes);
+    }
+    char block[256];
+    std::snprintf(block, sizeof block,
+                  "bodies\n{\n    block { type box; min (%g %g); max (%g %g); motion scottRussell; A 0; depth %g; bottom 0; }\n}\n",
+                  blockMin[0], blockMin[1], blockMax[0], blockMax[1], depth);
+    writeFile(c + "/system/sphMakeCaseDict", readFile(c + "/system/sphMakeCaseDict") + block);
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + c).exitCode, 0);
+    addFunctions(c, {{"f", "        type forces;\n        executeInterval 1;\n        walls yes;\n        bodies (block);\n"
+                           "        CofR (0.2 0.12 0);\n"}});
+}
+
+// The mean of column `col` over the rows with time >= from.
+double meanFrom(const Series& s, std::size_t col, double from) {
+    double sum = 0;
+    int n = 0;
+    for (const std::vector<double>& row : s.rows)
+        if (row[0] >= from - 1e-12) {
+            sum += row[col];
+            ++n;
+        }
+    return sum / n;
+}
+
+} // namespace
+
+TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
+    const double V = (blockMax[0] - blockMin[0]) * (blockMax[1] - blockMin[1]), buoyancy = rho0 * g * V;
+    for (const bool dummy : {true, false}) {
+        SCOPED_TRACE(dummy ? "dummy" : "repulsive");
+        TempDir dir(dummy ? "forcesDummy" : "forcesRepulsive");
+        writeBlockTank(dir.path, dummy, endTime);
+        const double fluidWeight = double(sph::readStateFile(dir.path + "/0/" + sph::stateFileName).fluidCount()) * rho0 * dp * dp * g;
+        solve(dir.path);
+        const Series f = readSeries(seriesPath(dir.path, "f", "0", "forces"));
+        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFx(block)\tFy(block)\tMz(block)");
+        ASSERT_GT(f.rows.size(), 10u);
+        // Columns: 2-4 the walls, 5-7 the block.
+        const std::vector<double>& start = f.rows.front();
+        const double settledLift = meanFrom(f, 6, settled), settledSide = meanFrom(f, 5, settled), settledMoment = meanFrom(f, 7, settled);
+        const double settledTotal = meanFrom(f, 3, settled) + settledLift;
+        std::printf("[forces] %s: buoyancy rho0 g V = %.4g N/m; block Fy at t = 0: %.4g (%+.2f %%), mean over %g-%g s: %.4g "
+                    "(%+.2f %%), Fx %.3g, Mz %.3g; walls + block Fy %.4g against -M g = %.4g (%+.2f %%)\n",
+                    dummy ? "dummy" : "repulsive", buoyancy, start[6], 100 * (start[6] / buoyancy - 1), settled, endTime, settledLift,
+                    100 * (settledLift / buoyancy - 1), settledSide, settledMoment, settledTotal, -fluidWeight,
+                    100 * (settledTotal / -fluidWeight - 1));
+        // Dummy walls: the fluid at rest carries its weight on the boundaries (its own pair forces cancel exactly),
+        // the block feels its buoyancy (measured -0.9 % at t = 0, -0.2 % settled, NOTES), and by symmetry about
+        // x = 0.2 no side force and no moment about its centre (to 1 % of the lift, and of the lift times the
+        // block's half-width). Repulsive walls push by the distance, not the pressure: at t = 0 the block's faces
+        // push the fluid above and below alike (no lift at all); settled, the fluid stands off the block further
+        // than dp/2, which lifts it by about half as much again (+51 %), and the particles' motion is less
+        // symmetric: looser bounds, which hold what the boundary kind gives.
+        const double tolerance = dummy ? 0.02 : 0.05, symmetry = dummy ? 0.01 : 0.1;
+        EXPECT_NEAR(settledTotal, -fluidWeight, tolerance * fluidWeight);
+        EXPECT_NEAR(settledSide, 0, symmetry * buoyancy);
+        EXPECT_NEAR(settledMoment, 0, symmetry * buoyancy * 0.04);
+        if (dummy) {
+            EXPECT_NEAR(start[6], buoyancy, 0.02 * buoyancy);
+            EXPECT_NEAR(settledLift, buoyancy, 0.02 * buoyancy);
+        } else {
+            EXPECT_NEAR(start[6], 0, 1e-6 * buoyancy);
+            EXPECT_GT(settledLift, buoyancy);
+            EXPECT_LT(settledLift, 2 * buoyancy);
+        }
+    }
+}
+
+TEST(Forces, UnknownBodyAndNoGroupAreNamedByFileAndLine) {
+    TempDir dir("forcesBad");
+    writeBlockTank(dir.path, false, 0.01);
+    for (const auto& [entry, expected] : std::vector<std::pair<std::string, std::string>>{
+             {"type forces; bodies (lid);", "no moving body 'lid' in this case (its bodies: block)"},
+             {"type forces;", "expected `bodies (NAMES);` or `walls yes;`"}}) {
+        std::string control = readFile(dir.path + "/system/controlDict");
+        control.replace(control.find("functions"), std::string::npos, "functions\n{\n    f { " + entry + " }\n}\n");
+        writeFile(dir.path + "/system/controlDict", control);
+        const RunResult r = runApp("sphSolve", "-case " + dir.path);
+        EXPECT_NE(r.exitCode, 0);
+        EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("controlDict"), std::string::npos) << r.output;
+    }
+}
