@@ -107,3 +107,21 @@ TEST(Forces, UnknownBodyAndNoGroupAreNamedByFileAndLine) {
         EXPECT_NE(r.output.find("controlDict"), std::string::npos) << r.output;
     }
 }
+
+// With dummy walls the forces extrapolate the wall state from the fluid binned anew, and with either kind they make
+// the pressures current: all of it rewritten by the next step from the same state, so a run with forces every step
+// is bit for bit the run without (the repulsive kind: testFunctionObjects' WithoutFunctions...).
+TEST(Forces, DummyRunWithForcesEveryStepIsTheRunWithout) {
+    TempDir with("forcesWith"), without("forcesWithout");
+    for (const std::string& c : {with.path, without.path}) {
+        writeBlockTank(c, true, 0.05);
+        setEntry(c + "/system/controlDict", "precision", "float");
+    }
+    std::string control = readFile(without.path + "/system/controlDict");
+    writeFile(without.path + "/system/controlDict", control.substr(0, control.find("functions")));
+    solve(with.path);
+    solve(without.path);
+    const std::string file = std::string("/0.05/") + sph::stateFileName;
+    EXPECT_EQ(readFile(with.path + file), readFile(without.path + file));
+    EXPECT_GT(readSeries(seriesPath(with.path, "f", "0", "forces")).rows.size(), 100u);
+}

@@ -199,7 +199,8 @@ TEST(FunctionObjects, WithoutFunctionsNothingIsWrittenAndTheRunIsTheSame) {
     addFunctions(disabled.path, {{"minMax", fieldMinMax(1) + "        enabled no;\n"}});
     addFunctions(every.path, {{"minMax", fieldMinMax(1)},
                               {"p1", "        type probes;\n        fields (p U);\n        probeLocations ((0.2 0.1) (0.1 0.15));\n"},
-                              {"g1", "        type waveGauges;\n        gaugeLocations ((0.2));\n"}});
+                              {"g1", "        type waveGauges;\n        gaugeLocations ((0.2));\n"},
+                              {"f1", "        type forces;\n        walls yes;\n"}});
     for (const std::string& c : {plain.path, disabled.path, every.path}) {
         const RunResult r = solve(c);
         EXPECT_EQ(r.output.find("Functions  :") == std::string::npos, c != every.path) << r.output;
