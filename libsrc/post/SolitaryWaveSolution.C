@@ -60,24 +60,32 @@ void readCrest(const Dictionary& d, SolitaryWaveModel& m) {
     }
 }
 
-void readSolitaryWaveCoeffs(const Dictionary& dict, const Dictionary& c, const std::string&, SurfaceErrorSettings& s) {
-    const PhysicsParameters& p = s.physics;
-    s.wave.theory = c.word("theory", {"firstOrder", "thirdOrder"}, "firstOrder") == "thirdOrder"
-                        ? SolitaryWaveTheory::thirdOrder
-                        : SolitaryWaveTheory::firstOrder;
+} // namespace
+
+void readSolitaryWaveModel(const Dictionary& dict, const std::string& key, const Dictionary& c, const PhysicsParameters& p,
+                           SolitaryWaveModel& m, double& stillWaterLevel) {
+    m.theory = c.word("theory", {"firstOrder", "thirdOrder"}, "firstOrder") == "thirdOrder" ? SolitaryWaveTheory::thirdOrder
+                                                                                             : SolitaryWaveTheory::firstOrder;
     // depth case: the still water the simulation holds (constant/particleProperties: the lattice fills
     // whole rows of dp, so it differs from the dictionary's depth by up to dp/2); a number: that depth
     // over a bottom at height 0.
     if (isWord(c.tokens("depth"), "case")) {
-        s.wave.depth = p.stillWaterDepth;
-        s.stillWaterLevel = p.stillWaterLevel;
+        m.depth = p.stillWaterDepth;
+        stillWaterLevel = p.stillWaterLevel;
     } else {
-        s.wave.depth = c.positiveScalar("depth");
-        s.stillWaterLevel = s.wave.depth;
+        m.depth = c.positiveScalar("depth");
+        stillWaterLevel = m.depth;
     }
-    s.wave.gravity = p.gravityMagnitude();
-    if (!(s.wave.gravity > 0)) dict.fail("solution", "a solitary wave needs gravity (constant/fluidProperties)");
-    readAmplitude(c, s.wave);
+    m.gravity = p.gravityMagnitude();
+    if (!(m.gravity > 0)) dict.fail(key, "a solitary wave needs gravity (constant/fluidProperties)");
+    readAmplitude(c, m);
+}
+
+namespace {
+
+void readSolitaryWaveCoeffs(const Dictionary& dict, const Dictionary& c, const std::string&, SurfaceErrorSettings& s) {
+    const PhysicsParameters& p = s.physics;
+    readSolitaryWaveModel(dict, "solution", c, p, s.wave, s.stillWaterLevel);
     readCrest(c, s.wave);
     s.crestLine = c.lineOf("crest");
     readSurfaceSampling(c, s);

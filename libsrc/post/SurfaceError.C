@@ -59,7 +59,7 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     SurfaceErrorSettings s;
     s.dictPath = caseDir + "/system/sphErrorDict";
     const Dictionary dict = Dictionary::readFile(s.dictPath);
-    std::vector<std::string> keys = {"solution", "plotTimes", "writePlots"};
+    std::vector<std::string> keys = {"solution", "plotTimes", "writePlots", "gauges"};   // gauges: GaugeError.H
     for (const std::string& name : SolutionTable::names()) keys.push_back(name + "Coeffs");
     dict.checkKeys(keys);
     const SolutionTable::Entry& solution = SolutionTable::select(dict, "solution");

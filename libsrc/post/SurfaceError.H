@@ -76,6 +76,10 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir);
 void readWindowAndStartTime(const Dictionary& coeffs, SurfaceErrorSettings& s);
 // The keywords the free-surface kinds share: window, startTime, crestWindow and surface.
 void readSurfaceSampling(const Dictionary& coeffs, SurfaceErrorSettings& s);
+// The solitary wave's theory, depth (case | d) and amplitude (fit | a) of a dictionary of sphErrorDict (its entry
+// `key` there, for messages), and the still-water level its elevations are measured from (SolitaryWaveSolution.C).
+void readSolitaryWaveModel(const Dictionary& dict, const std::string& key, const Dictionary& coeffs,
+                           const PhysicsParameters& p, SolitaryWaveModel& m, double& stillWaterLevel);
 // One line for the log: the solution and how it is sampled.
 std::string describe(const SurfaceErrorSettings& settings);
 // Parts of the kinds' log lines: "x = [xMin, xMax]", and ", error within n/k of the crest" for crestWindow n.

@@ -9,7 +9,8 @@ Description
     by the relative error of seed Eq. 15 on elevations above still water; or (referenceRun) with a finer
     run's surface, or (hydrostatic, 2D and 3D) the fluid particles' pressure with still water's. Writes
     postProcessing/sphError/error.csv, the profiles at plotTimes and PNG plots (gnuplot), and prints the
-    mean relative error over the compared times.
+    mean relative error over the compared times. With a `gauges` entry, also each wave gauge's record in time
+    (controlDict's waveGauges) against the solitary wave passing it: postProcessing/sphError/gauges.csv.
 
 Usage
     sphError [-case dir] [-time t[,t2...] | -latestTime]
@@ -21,6 +22,7 @@ Usage
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "core/Text.H"
+#include "post/GaugeError.H"
 #include "post/SurfaceError.H"
 
 static int sphError(int argc, char** argv) {
@@ -32,7 +34,6 @@ static int sphError(int argc, char** argv) {
     const auto times = sph::selectTimes(caseDir, args.found("time") ? args.value("time") : "", args.found("latestTime"));
     std::cout << "sphError: " << caseDir << "\n  " << sph::describe(settings) << "\n\n";
     const sph::SurfaceErrorSummary s = sph::compareSurface(caseDir, times, settings, std::cout);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "\nMean relative error = " << s.meanError << " % over " << s.rows.size() << " times in ["
               << sph::timeName(s.rows.front().time) << ", " << sph::timeName(s.rows.back().time) << "]"
               << (settings.crestWindow > 0 ? " (|x - x_c| <= " + sph::number(settings.crestWindow) + "/k)" : std::string())
@@ -40,8 +41,10 @@ static int sphError(int argc, char** argv) {
     if (std::isfinite(s.meanShapeFloor))
         std::cout << "Mean least error of any sech^2 = " << s.meanShapeFloor
                   << " % (amplitude, width and crest free: the part of the error that is the wave's shape)\n";
-    std::cout << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "")
-              << "\nExecutionTime = " << seconds << " s\n\nEnd\n";
+    std::cout << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "") << "\n";
+    sph::compareGaugesOfCase(caseDir, std::cout);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "ExecutionTime = " << seconds << " s\n\nEnd\n";
     return 0;
 }
 
