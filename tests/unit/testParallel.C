@@ -21,6 +21,11 @@ const std::string decomposeParDict =
 // The Scott Russell tutorial at dp 0.0233 (1526 fluid particles) to 0.1 s in double, made once.
 void makeScottRussell(const std::string& dir) {
     copyTutorial("scottRussellWave2D", dir, 0.1, 0.05);
+    // Its wave gauges and forces: decomposed runs refuse function objects (NOTES).
+    std::string control = readFile(dir + "/system/controlDict");
+    const std::size_t functions = control.find("\nfunctions\n");
+    control.erase(functions, control.find("\n}\n", functions) + 2 - functions);
+    writeFile(dir + "/system/controlDict", control);
     setEntry(dir + "/system/controlDict", "precision", "double");
     setEntry(dir + "/system/controlDict", "backend", "cpu");
     ASSERT_EQ(runApp("sphMakeCase", "-case " + dir + " -dp 0.0233").exitCode, 0);
