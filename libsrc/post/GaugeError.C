@@ -5,7 +5,6 @@
 #include <fstream>
 #include <ostream>
 #include <sstream>
-#include "caseio/CaseSettings.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "core/Text.H"
@@ -128,17 +127,18 @@ std::vector<GaugeError> compareGauges(const GaugeRecord& record, const GaugeErro
     return result;
 }
 
-bool compareGaugesOfCase(const std::string& caseDir, std::ostream& log) {
-    const std::string dictPath = caseDir + "/system/sphErrorDict";
-    const Dictionary dict = Dictionary::readFile(dictPath);
+bool readGaugeErrorSettings(const Dictionary& dict, const PhysicsParameters& p, GaugeErrorSettings& s) {
     if (!dict.found("gauges")) return false;
     const Dictionary& c = dict.subDict("gauges");
     c.checkKeys({"functionObject", "theory", "depth", "amplitude", "startTime", "crestWindow"});
-    GaugeErrorSettings s;
     s.functionObject = c.word("functionObject");
-    readSolitaryWaveModel(dict, "gauges", c, readPhysics(caseDir), s.wave, s.stillWaterLevel);
+    readSolitaryWaveModel(dict, "gauges", c, p, s.wave, s.stillWaterLevel);
     s.startTime = c.scalar("startTime", 0);
     s.crestWindow = c.found("crestWindow") ? c.positiveScalar("crestWindow") : 0.0;
+    return true;
+}
+
+void compareGaugesOfCase(const std::string& caseDir, const GaugeErrorSettings& s, std::ostream& log) {
     const std::vector<GaugeError> errors = compareGauges(readGaugeRecord(caseDir, s.functionObject), s);
     std::ostringstream csv;
     csv << "x,error_percent,samples,amplitude,amplitude_source,arrival_time\n";
@@ -156,7 +156,6 @@ bool compareGaugesOfCase(const std::string& caseDir, std::ostream& log) {
     fs::create_directories(out);
     writeTextFile(out + "/gauges.csv", csv.str());
     log << "Wrote " << out << "/gauges.csv\n";
-    return true;
 }
 
 } // namespace sph

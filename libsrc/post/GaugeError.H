@@ -23,8 +23,11 @@
 #include <string>
 #include <vector>
 #include "post/SolitaryWave.H"
+#include "solver/Parameters.H"
 
 namespace sph {
+
+class Dictionary;
 
 // A waveGauges record: the gauges' x and, per time, their levels (NaN where no surface was found).
 struct GaugeRecord {
@@ -52,8 +55,10 @@ struct GaugeError {
 // Each gauge of the record against the wave passing it.
 std::vector<GaugeError> compareGauges(const GaugeRecord& record, const GaugeErrorSettings& settings);
 
-// sphErrorDict's gauges, when it has that entry: reads the record, compares, writes gauges.csv and a line a gauge
-// to `log`. Returns false (and does nothing) without the entry.
-bool compareGaugesOfCase(const std::string& caseDir, std::ostream& log);
+// sphErrorDict's gauges entry into s (read with the rest of it: readSurfaceErrorSettings); false (s untouched)
+// without one. A bad entry is an error naming its line.
+bool readGaugeErrorSettings(const Dictionary& sphErrorDict, const PhysicsParameters& p, GaugeErrorSettings& s);
+// Reads the record of s.functionObject, compares, writes gauges.csv and a line a gauge to `log`.
+void compareGaugesOfCase(const std::string& caseDir, const GaugeErrorSettings& s, std::ostream& log);
 
 } // namespace sph

@@ -75,6 +75,7 @@ SurfaceErrorSettings readSurfaceErrorSettings(const std::string& caseDir) {
     const Dictionary& coeffs = dict.subDict(s.solution + "Coeffs");
     coeffs.checkKeys(solution.keys);
     solution.make.readCoeffs(dict, coeffs, caseDir, s);
+    s.gauges = readGaugeErrorSettings(dict, s.physics, s.gaugeSettings);
     return s;
 }
 

@@ -28,6 +28,7 @@
 #include <vector>
 #include "caseio/TimeDirectories.H"
 #include "core/RunTimeSelection.H"
+#include "post/GaugeError.H"
 #include "post/SolitaryWave.H"
 #include "solver/Parameters.H"
 
@@ -67,6 +68,8 @@ struct SurfaceErrorSettings {
     double startTime = 0;
     bool writePlots = true;
     std::vector<double> plotTimes;
+    bool gauges = false;                  // sphErrorDict has a gauges entry (GaugeError.H), read into gaugeSettings
+    GaugeErrorSettings gaugeSettings;
     int crestLine = 0, plotTimesLine = 0;  // where to point messages about times these do not cover
 };
 

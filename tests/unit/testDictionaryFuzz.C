@@ -87,6 +87,10 @@ Values errorValues(const SurfaceErrorSettings& s) {
                 {"heightOffset", s.heightOffset}, {"level", s.stillWaterLevel},   {"window", s.window[0]},
                 {"window", s.window[1]},          {"crestWindow", s.crestWindow}, {"startTime", s.startTime}};
     for (double t : s.plotTimes) v.push_back({"plotTimes", t});
+    const GaugeErrorSettings& g = s.gaugeSettings;   // sphErrorDict's gauges entry
+    for (const auto& [key, value] : Values{{"depth", g.wave.depth}, {"amplitude", g.wave.amplitude}, {"level", g.stillWaterLevel},
+                                           {"startTime", g.startTime}, {"crestWindow", g.crestWindow}})
+        v.push_back({key, value});
     for (const auto& [time, crest] : s.wave.crestTable) {
         v.push_back({"crest", time});
         v.push_back({"crest", crest});

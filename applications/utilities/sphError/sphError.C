@@ -22,7 +22,6 @@ Usage
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
 #include "core/Text.H"
-#include "post/GaugeError.H"
 #include "post/SurfaceError.H"
 
 static int sphError(int argc, char** argv) {
@@ -42,7 +41,7 @@ static int sphError(int argc, char** argv) {
         std::cout << "Mean least error of any sech^2 = " << s.meanShapeFloor
                   << " % (amplitude, width and crest free: the part of the error that is the wave's shape)\n";
     std::cout << "Wrote " << s.outputDir << "/error.csv" << (settings.writePlots ? " and plots" : "") << "\n";
-    sph::compareGaugesOfCase(caseDir, std::cout);
+    if (settings.gauges) sph::compareGaugesOfCase(caseDir, settings.gaugeSettings, std::cout);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "ExecutionTime = " << seconds << " s\n\nEnd\n";
     return 0;
