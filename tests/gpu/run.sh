@@ -70,11 +70,12 @@ fullRuns() {
       run=/tmp/full_${name}_$precision
       rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
       sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
+      sed -i "s/^integrator .*/integrator      ${FULL_INTEGRATOR:-rungeKutta2};/" "$run/system/sphSchemes"
       "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
       start=$(date +%s%N)
       timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
       end=$(date +%s%N)
-      echo "full run $name $precision dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
       grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
     done
   done
@@ -167,9 +168,10 @@ if [ "$mode" = features ]; then
   bench 60 -case "$dummy" -dp 0.00423 -backend cuda -precision float -steps 200
   say "integrators at 1M fluid, float, 200 steps"
   bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
+  fullRuns float
+  FULL_INTEGRATOR=verlet fullRuns float
   gpuTests
   appTests
-  fullRuns float
   bench 60 -case $db -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
   bench 60 -case $db -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet
   bench 60 -case "$dummy" -dp 0.00266 -backend cuda -precision float -steps 200
