@@ -12,7 +12,8 @@
 // fluid-fluid term and is left out. A wall particle with no fluid in its support, or whose extrapolated
 // pressure is below the background pressure, keeps that background (rho0): a wall that sucks the fluid in
 // at a free surface makes it stick (Adami's walls are clamped the same way in most codes; mDBC clamps the
-// density at rho0).
+// density at rho0); and a pair's pressure sum never goes below twice the background (a wall never pulls a
+// fluid particle whose own pressure is negative).
 // Chosen over mDBC (English et al. 2022) because its extrapolation is a Shepard sum at the wall particle itself:
 // mDBC needs a ghost node mirrored into the fluid per wall particle (stored geometry) and a first-order
 // corrected interpolation there (a (Dim+1)^2 matrix inverted per wall particle per evaluation); NOTES.
@@ -43,6 +44,7 @@ struct DummyWall {
     bool noSlip;
     Real support2;
     Real halfSpacing;   // dp/2
+    Real twiceBackground;   // 2 chi
     Real lateral2;      // Dim (dp/2)^2: a fluid particle behind a wall particle within this of its normal line
 
     static bool noSlipOf(const PhysicsParameters& p) { return p.boundaryCoeffs.word("slip", "freeSlip") == "noSlip"; }
@@ -50,7 +52,7 @@ struct DummyWall {
     DummyWall() = default;
     explicit DummyWall(const PhysicsParameters& p)
         : noSlip(noSlipOf(p)), support2(Real(p.supportRadius() * p.supportRadius())),
-          halfSpacing(Real(0.5 * p.dp)),
+          halfSpacing(Real(0.5 * p.dp)), twiceBackground(Real(2 * p.chi)),
           lateral2(Real(0.25 * Dim * p.dp * p.dp)) {}
     static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) {
         coeffs.checkKeys({"slip"});
@@ -143,7 +145,11 @@ struct DummyWall {
         pw.x = pi.x - rij;
         pw.u = load<Real, Dim>(s.wallU, k);
         pw.rho = s.wallRho[k];
-        pw.p = s.wallP[k];
+        // A wall pushes and never pulls: where the fluid particle's pressure is below the background (a film
+        // thinning at a free surface), the pair's pressure sum is held at twice the background, so the wall
+        // does not draw the particle into itself (the 2D column's run-up film otherwise crept into the far
+        // wall and stopped the run, NOTES).
+        pw.p = mmax(s.wallP[k], twiceBackground - pi.p);
         pw.c = s.wallC[k];
         Real noDiffusion = Real(0);
         pair.template accumulate<false>(pi, pw, rij, r2, densitySum, noDiffusion, acceleration);
