@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes etc/geometry/cylinder.stl: a closed, outward-facing ASCII STL of an upright cylinder, the obstacle of
+"""Writes tutorials/damBreakCylinder3D/constant/geometry/cylinder.stl: a closed, outward-facing ASCII STL of an upright cylinder, the obstacle of
 a future dam-break tutorial (copy it to the case's constant/geometry/ and name it with `type stl; file
 cylinder.stl;`). Python 3 standard library only.
 
@@ -52,7 +52,8 @@ def main():
     parser.add_argument("--height", type=float, default=0.3)
     parser.add_argument("--segments", type=int, default=48)
     parser.add_argument("--centre", type=float, nargs=2, default=(0.0, 0.0))
-    parser.add_argument("--output", default=os.path.join(here, "cylinder.stl"))
+    parser.add_argument("--output", default=os.path.join(here, "..", "..", "tutorials", "damBreakCylinder3D", "constant",
+                                                           "geometry", "cylinder.stl"))
     args = parser.parse_args()
     if args.radius <= 0 or args.height <= 0 or args.segments < 3:
         parser.error("radius and height must be positive and segments at least 3")

@@ -296,6 +296,10 @@ TEST(DictionaryFuzz, TutorialDictionariesSurviveRandomDamage) {
             if (!fs::is_directory(tutorial / folder)) continue;
             for (const auto& e : fs::directory_iterator(tutorial / folder)) {
                 if (e.path().filename() == "particleProperties") continue;  // sphMakeCase's output, made below
+                if (e.is_directory()) {   // constant/geometry: surfaces the case reads, not dictionaries
+                    fs::copy(e.path(), fs::path(caseDir.path) / folder / e.path().filename(), fs::copy_options::recursive);
+                    continue;
+                }
                 fs::copy_file(e.path(), fs::path(caseDir.path) / folder / e.path().filename());
                 dictionaries.push_back(fs::path(folder) / e.path().filename());
             }

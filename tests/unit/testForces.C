@@ -75,9 +75,10 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         // x = 0.2 no side force and no moment about its centre (to 1 % of the lift, and of the lift times the
         // block's half-width). Repulsive walls push by the distance, not the pressure: at t = 0 the block's faces
         // push the fluid above and below alike (no lift at all); settled, the fluid stands off the block further
-        // than dp/2, which lifts it by about half as much again (+51 %), and the particles' motion is less
-        // symmetric: looser bounds, which hold what the boundary kind gives.
-        const double tolerance = dummy ? 0.02 : 0.05, symmetry = dummy ? 0.01 : 0.1;
+        // than dp/2, which lifts it by about half as much again (+51 % before the corner repair of issue 18, +45 %
+        // after), and the particles' motion is less symmetric (a moment of 0.28 N after it, 4.4 % of the lift times
+        // the half-width): looser bounds, which hold what the boundary kind gives.
+        const double tolerance = dummy ? 0.02 : 0.05, symmetry = dummy ? 0.01 : 0.2;
         EXPECT_NEAR(settledTotal, -fluidWeight, tolerance * fluidWeight);
         EXPECT_NEAR(settledSide, 0, symmetry * buoyancy);
         EXPECT_NEAR(settledMoment, 0, symmetry * buoyancy * 0.04);

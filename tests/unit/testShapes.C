@@ -577,9 +577,9 @@ TEST(Shapes, BadShapeInputNamesFileLineAndKeyword) {
 }
 
 TEST(Shapes, ShippedCylinderStlIsAClosedSolid) {
-    // etc/geometry/cylinder.stl (makeCylinderStl.py's defaults): r 0.05, height 0.3, 48 segments.
+    // tutorials/damBreakCylinder3D/constant/geometry/cylinder.stl (etc/geometry/makeCylinderStl.py's defaults): r 0.05, height 0.3, 48 segments.
     StlCase c;
-    const auto stl = c.read("cylinder.stl", readFile(sourceDir() + "/etc/geometry/cylinder.stl"));
+    const auto stl = c.read("cylinder.stl", readFile(sourceDir() + "/tutorials/damBreakCylinder3D/constant/geometry/cylinder.stl"));
     const double polygon = 0.5 * 48 * 0.05 * 0.05 * std::sin(2 * pi / 48), perimeter = 2 * 48 * 0.05 * std::sin(pi / 48);
     const double area = (2 * polygon + perimeter * 0.3) / (0.005 * 0.005);
     EXPECT_NEAR(stl->surface(0.005, Normals::outward, {}).size(), area, 0.01 * area);
