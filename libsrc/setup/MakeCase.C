@@ -34,6 +34,17 @@ std::string pointText(const Point& x, int dim) {
 // The keyword a message about a shape's extent names: the box's own `key` (min or max), else its `type`.
 std::string extentKey(const Dictionary& dict, const std::string& key) { return dict.found(key) ? key : "type"; }
 
+// A fluid block, wall or solid named `name` (its `role` in messages): its shape, checked to lie in the domain,
+// and its open faces where the role has them.
+CaseLayout::Part readPart(const Dictionary& dict, const std::string& name, const std::string& role, int dim,
+                          const Bounds& domain, bool hasOpenFaces) {
+    std::unique_ptr<Shape> shape = readShape(dict, dim, hasOpenFaces ? std::vector<std::string>{"open"} : std::vector<std::string>{});
+    if (!domain.contains(shape->bounds(), dim, 1e-12))
+        dict.fail(extentKey(dict, "max"), role + " '" + name + "' lies (partly) outside the domain");
+    std::vector<std::string> open = hasOpenFaces ? shape->openFaces(dict) : std::vector<std::string>{};
+    return {name, std::move(shape), std::move(open)};
+}
+
 // What the hydrostatic pressure and a body's depth are measured along: the height against gravity.
 double heightAlong(const std::array<double, 3>& up, const Point& x) {
     return x[0] * up[0] + x[1] * up[1] + x[2] * up[2];
@@ -179,27 +190,20 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
     const Dictionary& fluid = dict.subDict("fluid");
     layout.fluidLine = fluid.line();
     for (const std::string& name : fluid.keys()) {
-        const Dictionary& f = fluid.subDict(name);
-        std::unique_ptr<Shape> shape = readShape(f, dim, {});
-        if (!domain.contains(shape->bounds(), dim, 1e-12))
-            f.fail(extentKey(f, "max"), "fluid block '" + name + "' lies (partly) outside the domain");
-        layout.fluid.push_back({name, std::move(shape), {}});
+        layout.fluid.push_back(readPart(fluid.subDict(name), name, "fluid block", dim, domain, false));
     }
 
     if (dict.found("walls")) {
         const Dictionary& walls = dict.subDict("walls");
         for (const std::string& name : walls.keys()) {
             const Dictionary& w = walls.subDict(name);
-            std::unique_ptr<Shape> shape = readShape(w, dim, {"open"});
-            if (!domain.contains(shape->bounds(), dim, 1e-12))
-                w.fail(extentKey(w, "max"), "wall '" + name + "' lies (partly) outside the domain");
-            if (!domain.contains(layeredBounds(*shape, layout.wallLayout, Normals::inward), dim, 1e-12))
+            CaseLayout::Part wall = readPart(w, name, "wall", dim, domain, true);
+            if (!domain.contains(layeredBounds(*wall.shape, layout.wallLayout, Normals::inward), dim, 1e-12))
                 w.fail(extentKey(w, "max"), "wall '" + name + "': its " + std::to_string(layout.wallLayout.layers) + " layers of " +
                                   p.boundary + " boundary particles reach " +
                                   std::to_string(layout.wallLayout.offset + (layout.wallLayout.layers - 1) * layout.wallLayout.spacing) +
                                   " m beyond it, outside the domain: grow `domain`");
-            std::vector<std::string> open = shape->openFaces(w);
-            layout.walls.push_back({name, std::move(shape), std::move(open)});
+            layout.walls.push_back(std::move(wall));
         }
     }
 
@@ -207,17 +211,14 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
         const Dictionary& solids = dict.subDict("solids");
         for (const std::string& name : solids.keys()) {
             const Dictionary& d = solids.subDict(name);
-            std::unique_ptr<Shape> shape = readShape(d, dim, {"open"});
-            if (!domain.contains(shape->bounds(), dim, 1e-12))
-                d.fail(extentKey(d, "max"), "solid '" + name + "' lies (partly) outside the domain");
+            CaseLayout::Part solid = readPart(d, name, "solid", dim, domain, true);
             // A solid standing in the tank may touch its walls (rest on the floor), not cut through them.
             for (const CaseLayout::Part& wall : layout.walls)
                 for (const BoundaryParticle& q : wall.shape->surface(p.dp, Normals::inward, wall.open))
-                    if (shape->contains(q.x, -1e-9 * p.dp))
+                    if (solid.shape->contains(q.x, -1e-9 * p.dp))
                         d.fail("type", "solid '" + name + "' cuts wall '" + wall.name + "' (at " + pointText(q.x, dim) +
                                            "): a solid stands inside the tank; make the tank's shape the wall");
-            std::vector<std::string> open = shape->openFaces(d);
-            layout.solids.push_back({name, std::move(shape), std::move(open)});
+            layout.solids.push_back(std::move(solid));
         }
     }
     return layout;
