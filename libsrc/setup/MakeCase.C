@@ -34,17 +34,6 @@ std::string pointText(const Point& x, int dim) {
 // The keyword a message about a shape's extent names: the box's own `key` (min or max), else its `type`.
 std::string extentKey(const Dictionary& dict, const std::string& key) { return dict.found(key) ? key : "type"; }
 
-// A fluid block, wall or solid named `name` (its `role` in messages): its shape, checked to lie in the domain,
-// and its open faces where the role has them.
-CaseLayout::Part readPart(const Dictionary& dict, const std::string& name, const std::string& role, int dim,
-                          const Bounds& domain, bool hasOpenFaces) {
-    std::unique_ptr<Shape> shape = readShape(dict, dim, hasOpenFaces ? std::vector<std::string>{"open"} : std::vector<std::string>{});
-    if (!domain.contains(shape->bounds(), dim, 1e-12))
-        dict.fail(extentKey(dict, "max"), role + " '" + name + "' lies (partly) outside the domain");
-    std::vector<std::string> open = hasOpenFaces ? shape->openFaces(dict) : std::vector<std::string>{};
-    return {name, std::move(shape), std::move(open)};
-}
-
 // What the hydrostatic pressure and a body's depth are measured along: the height against gravity.
 double heightAlong(const std::array<double, 3>& up, const Point& x) {
     return x[0] * up[0] + x[1] * up[1] + x[2] * up[2];
@@ -129,6 +118,23 @@ Bounds layeredBounds(const Shape& shape, const WallLayout& layout, Normals norma
     return shape.grown(layout.offset + (layout.layers - 1) * layout.spacing)->bounds();
 }
 
+// A fluid block, wall or solid named `name` (its `role` in messages): its shape, checked to lie in the domain
+// (a tank's walls with their layers too: `layers`), and its open faces where the role has them.
+CaseLayout::Part readPart(const Dictionary& dict, const std::string& name, const std::string& role, int dim,
+                          const Bounds& domain, bool hasOpenFaces, const WallLayout* layers = nullptr,
+                          const std::string& boundary = "") {
+    std::unique_ptr<Shape> shape = readShape(dict, dim, hasOpenFaces ? std::vector<std::string>{"open"} : std::vector<std::string>{});
+    if (!domain.contains(shape->bounds(), dim, 1e-12))
+        dict.fail(extentKey(dict, "max"), role + " '" + name + "' lies (partly) outside the domain");
+    if (layers && !domain.contains(layeredBounds(*shape, *layers, Normals::inward), dim, 1e-12))
+        dict.fail(extentKey(dict, "max"), role + " '" + name + "': its " + std::to_string(layers->layers) + " layers of " +
+                                              boundary + " boundary particles reach " +
+                                              std::to_string(layers->offset + (layers->layers - 1) * layers->spacing) +
+                                              " m beyond it, outside the domain: grow `domain`");
+    std::vector<std::string> open = hasOpenFaces ? shape->openFaces(dict) : std::vector<std::string>{};
+    return {name, std::move(shape), std::move(open)};
+}
+
 } // namespace
 
 CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
@@ -196,14 +202,7 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
     if (dict.found("walls")) {
         const Dictionary& walls = dict.subDict("walls");
         for (const std::string& name : walls.keys()) {
-            const Dictionary& w = walls.subDict(name);
-            CaseLayout::Part wall = readPart(w, name, "wall", dim, domain, true);
-            if (!domain.contains(layeredBounds(*wall.shape, layout.wallLayout, Normals::inward), dim, 1e-12))
-                w.fail(extentKey(w, "max"), "wall '" + name + "': its " + std::to_string(layout.wallLayout.layers) + " layers of " +
-                                  p.boundary + " boundary particles reach " +
-                                  std::to_string(layout.wallLayout.offset + (layout.wallLayout.layers - 1) * layout.wallLayout.spacing) +
-                                  " m beyond it, outside the domain: grow `domain`");
-            layout.walls.push_back(std::move(wall));
+            layout.walls.push_back(readPart(walls.subDict(name), name, "wall", dim, domain, true, &layout.wallLayout, p.boundary));
         }
     }
 
