@@ -13,12 +13,15 @@
 // pressure is below the background pressure, keeps that background (rho0): a wall that sucks the fluid in
 // at a free surface makes it stick (Adami's walls are clamped the same way in most codes; mDBC clamps the
 // density at rho0); and a pair's pressure sum never goes below twice the background (a wall never pulls a
-// fluid particle whose own pressure is negative).
+// fluid particle whose own pressure is negative). A fluid particle that gets past the wall's surface anyway (a
+// thin film at an impact, water squeezed under a body that stops 1 dp above the floor: the extrapolated pressure
+// lags the push, and past the first layer that layer pushes it further in) meets a backstop, a push along the
+// normal that grows with the depth past the surface (in interact); in front of the surface there is none.
 // Chosen over mDBC (English et al. 2022) because its extrapolation is a Shepard sum at the wall particle itself:
 // mDBC needs a ghost node mirrored into the fluid per wall particle (stored geometry) and a first-order
 // corrected interpolation there (a (Dim+1)^2 matrix inverted per wall particle per evaluation); NOTES.
-// sphSchemes: `boundary dummy; dummyCoeffs { slip noSlip|freeSlip; }` (free slip by default: the tutorials'
-// viscosity is the artificial one, an inviscid model).
+// sphSchemes: `boundary dummy; dummyCoeffs { slip noSlip|freeSlip; backstop 1; }` (free slip by default: the
+// tutorials' viscosity is the artificial one, an inviscid model; backstop 0 turns the backstop off).
 #pragma once
 #include <cmath>
 #include "core/Math.H"
@@ -46,6 +49,8 @@ struct DummyWall {
     Real halfSpacing;   // dp/2
     Real twiceBackground;   // 2 chi
     Real lateral2;      // Dim (dp/2)^2: a fluid particle behind a wall particle within this of its normal line
+    Real inverseSpacing;   // 1/dp
+    Real backstop;      // dummyCoeffs' backstop / dp^2
 
     static bool noSlipOf(const PhysicsParameters& p) { return p.boundaryCoeffs.word("slip", "freeSlip") == "noSlip"; }
 
@@ -53,10 +58,12 @@ struct DummyWall {
     explicit DummyWall(const PhysicsParameters& p)
         : noSlip(noSlipOf(p)), support2(Real(p.supportRadius() * p.supportRadius())),
           halfSpacing(Real(0.5 * p.dp)), twiceBackground(Real(2 * p.chi)),
-          lateral2(Real(0.25 * Dim * p.dp * p.dp)) {}
+          lateral2(Real(0.25 * Dim * p.dp * p.dp)), inverseSpacing(Real(1 / p.dp)),
+          backstop(Real(p.boundaryCoeffs.number("backstop", 1) / (p.dp * p.dp))) {}
     static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) {
-        coeffs.checkKeys({"slip"});
+        coeffs.checkKeys({"slip", "backstop"});
         if (coeffs.found("slip")) c.words["slip"] = coeffs.word("slip", {"noSlip", "freeSlip"});
+        readNumber(coeffs, "backstop", Bound::nonNegative, c);
     }
 
     // The layers sphMakeCase makes (setup/MakeCase.C): enough that a fluid particle dp/2 from the wall has the
@@ -153,7 +160,16 @@ struct DummyWall {
         pw.c = s.wallC[k];
         Real noDiffusion = Real(0);
         pair.template accumulate<false>(pi, pw, rij, r2, densitySum, noDiffusion, acceleration);
-        const Real psi = dot(rij, load<Real, Dim>(s.normal, k));
+        const Vec<Real, Dim> n = load<Real, Dim>(s.normal, k);
+        const Real psi = dot(rij, n);
+        // The backstop: past the wall's surface (dp/2 in front of this layer's particle) a push along the normal,
+        // c_i^2 backstop (depth past the surface) / dp^2, shared out laterally by a hat of half-width dp (a
+        // partition of unity along a row). Nothing in front of the surface, so still and ordinary flows never feel
+        // it (their first fluid row sits 0.3-0.5 dp in front of it, NOTES).
+        if (psi < halfSpacing) {
+            const Real lateral = Real(1) - msqrt(mmax(r2 - psi * psi, Real(0))) * inverseSpacing;
+            if (lateral > Real(0)) acceleration += (backstop * pi.c * pi.c * (halfSpacing - psi) * lateral) * n;
+        }
         return psi < -halfSpacing && r2 - psi * psi < lateral2;
     }
 };

@@ -2,19 +2,25 @@
 # column.py CASE --width A : a collapsing 2D water column (height 2A at the back wall x = 0) per written time: the
 # surge front Z = x_front / A against T = t sqrt(2 g / A), the back-wall gap (the nearest fluid particle's distance
 # from x = 0, in dp) and the water height at the back wall (the highest fluid particle within 2 dp of it, / 2A).
-# The front is compared with Martin & Moyce (1952, Phil. Trans. R. Soc. A 244, 312-324), their n^2 = 2 column,
-# as tabulated in TrixiParticles.jl's validation/dam_break_2d/exp_surge_front.csv (time = T, surge_front = Z).
+# The front is compared with Martin & Moyce (1952, Phil. Trans. R. Soc. A 244, 312-324), their n^2 = 2 columns of
+# a = 1.125 in and 2.25 in (Fig. 3 as digitised by Koshizuka & Oka 1996 and tabulated in PySPH's
+# pysph/examples/db_exp_data.py, T = t sqrt(2 g / a)), until the front reaches the far wall. TrixiParticles.jl's
+# exp_surge_front.csv (used here before 2026-12-17) puts the same front about sqrt(2) earlier in T: its time axis
+# is t sqrt(g / a), so it is not used.
 import argparse, os, re, sys
 import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "etc", "python"))
 import sphState
 
-MARTIN_MOYCE = [(0.43012, 1.10782), (0.61418, 1.218), (0.79556, 1.43732), (0.97016, 1.67128), (1.13698, 1.89286),
-                (1.29153, 2.10882), (1.44156, 2.33378), (1.62065, 2.56436), (1.75728, 2.78708), (1.92861, 3.00078)]
+MARTIN_MOYCE = {"a = 1.125 in": [(0.849, 1.245), (1.212, 1.443), (1.602, 1.884), (2.283, 2.689), (2.950, 3.728),
+                                 (3.598, 4.528), (3.905, 4.999), (4.592, 5.841), (4.961, 6.271), (5.316, 6.717)],
+                "a = 2.25 in": [(0.832, 1.217), (1.219, 1.474), (1.997, 2.292), (2.547, 2.995), (3.345, 4.134),
+                                (4.034, 4.944), (4.418, 5.881), (5.091, 6.980), (5.685, 7.945)]}
 
 ap = argparse.ArgumentParser()
 ap.add_argument("case")
 ap.add_argument("--width", type=float, required=True)
+ap.add_argument("--length", type=float, default=1.0, help="the tank's length: the far wall")
 ap.add_argument("--csv")
 a = ap.parse_args()
 dp = float(re.search(r"^dp\s+([-+0-9.eE]+);", open(os.path.join(a.case, "constant", "particleProperties")).read(), re.M).group(1))
@@ -39,14 +45,17 @@ for _, d in sphState.timeDirectories(a.case):
     worstGap = max(worstGap, gap)
     rows.append("%g,%.4f,%.4f,%.3f,%.4f" % (s.time, t, front / a.width, gap, height))
 print("\n".join(rows))
-print("\nsurge front against Martin & Moyce (1952), n^2 = 2:\nT,Z_experiment,Z_sph,difference")
+print("\nsurge front against Martin & Moyce (1952), n^2 = 2, until it reaches the far wall:\n"
+      "column,T,Z_experiment,Z_sph,difference")
 diffs = []
-for te, ze in MARTIN_MOYCE:
-    if te <= max(T):
-        zs = float(np.interp(te, T, Z))
-        diffs.append(zs - ze)
-        print("%.3f,%.3f,%.3f,%+.3f" % (te, ze, zs, zs - ze))
-print("mean difference %+.3f, rms %.3f (Z = x/A); largest back-wall gap %.2f dp" %
-      (np.mean(diffs), np.sqrt(np.mean(np.square(diffs))), worstGap))
+reached = next((t for t, z in zip(T, Z) if z * a.width > a.length - dp), max(T))
+for column, points in MARTIN_MOYCE.items():
+    for te, ze in points:
+        if te <= reached and ze * a.width < a.length - dp:
+            zs = float(np.interp(te, T, Z))
+            diffs.append(zs - ze)
+            print("%s,%.3f,%.3f,%.3f,%+.3f" % (column, te, ze, zs, zs - ze))
+print("mean difference %+.3f, rms %.3f (Z = x/A, %d points); largest back-wall gap %.2f dp" %
+      (np.mean(diffs), np.sqrt(np.mean(np.square(diffs))), len(diffs), worstGap))
 if a.csv:
     open(a.csv, "w").write("\n".join(rows) + "\n")
