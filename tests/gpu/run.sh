@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress|features|seedCounts] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -14,7 +14,9 @@
 #             float 4M and double 1M rows, and this build's kernel times (about 3-5 min with 5 variants);
 #   stress:   runStress full on the GPU;
 #   features: the builds against each other (3D float 1M), the repulsive and dummy boundaries and RK2 and Verlet at
-#             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min).
+#             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
+#   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
+#             (Eq. 15, the surface at the centres and half a spacing above), then the full runs in double (issues 18, 20).
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
 # results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
 set -u -o pipefail
@@ -61,22 +63,29 @@ sr=tutorials/scottRussellWave2D
 db=tutorials/damBreak3D
 # -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
 srDp=0.0233,0.0158,0.0117,0.0062
+# A controlDict without its `functions` (the earlier builds read none; the plain solve's time).
+stripFunctions() {
+  python3 -c "import re,sys; p=sys.argv[1]; s=open(p).read(); open(p,'w').write(re.sub(r'\nfunctions\n\{.*?\n\}\n', '\n', s, flags=re.S))" "$1"
+}
 # Full tutorial runs on the GPU in the given precisions (the issue's target: each under a minute).
 fullRuns() {
   say "full runs on the GPU"
   for precision in "$@"; do
     for c in scottRussellWave2D:0.0062 damBreak3D:0.0134; do
       name=${c%%:*}; dp=${c##*:}
-      run=/tmp/full_${name}_$precision
+      run=/tmp/full_${name}_$precision${FULL_INTEGRATOR:+_$FULL_INTEGRATOR}${FULL_PLAIN:+_plain}
       rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
       sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
       sed -i "s/^integrator .*/integrator      ${FULL_INTEGRATOR:-rungeKutta2};/" "$run/system/sphSchemes"
+      # FULL_PLAIN=1: without the tutorial's function objects (probes every step cost a wait for the device each)
+      [ -n "${FULL_PLAIN:-}" ] && stripFunctions "$run/system/controlDict"
       "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
       start=$(date +%s%N)
-      timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+      timeout ${FULL_LIMIT:-60} "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
       end=$(date +%s%N)
-      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2}${FULL_PLAIN:+ (no function objects)} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
       grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
+      mkdir -p "$res/$(basename "$run")" && cp -r "$run/postProcessing" "$run/log.sphSolve" "$res/$(basename "$run")/" 2>/dev/null
     done
   done
 }
@@ -154,11 +163,51 @@ if [ "$mode" = compare ]; then   # the target's row and the launch-bound 2D row 
   exit 0
 fi
 
+# seedCounts: issue 18's Scott Russell table (Eq. 15 at the seed's particle counts, both boundary kinds, both
+# integrators; the surface as the particles' centres and as half a spacing above them), then the time-to-solution
+# table's double rows (issue 20).
+if [ "$mode" = seedCounts ]; then
+  say "Scott Russell at the seed's counts: boundary x integrator x dp, Eq. 15 over [0.5, 2.15] and [1.5, 2.15] s"
+  for integrator in rungeKutta2 verlet; do
+    for b in repulsive dummy; do
+      for dp in ${SEED_DP:-0.0233 0.0158 0.0117 0.0062}; do
+        run=/tmp/seed_${b}_${integrator}_$dp
+        rm -rf "$run" && cp -r $sr "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd "$run"/constant/particleProperties
+        sed -i "s/^backend .*/backend         cuda;/; s/^precision .*/precision       float;/" "$run/system/controlDict"
+        sed -i "s/^boundary .*/boundary        $b;/; s/^integrator .*/integrator      $integrator;/" "$run/system/sphSchemes"
+        sed -i "s/min (-0.05 -0.05)/min (-0.1 -0.1)/; s/max (4.05 0.8)/max (4.1 0.8)/" "$run/system/sphMakeCaseDict"
+        "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1 || { tail -3 "$run/log.sphMakeCase" | tee -a "$log"; continue; }
+        start=$(date +%s%N)
+        timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+        wall=$(( ($(date +%s%N) - start) / 1000000 ))
+        "$bin/sphSurface" -case "$run" > "$run/log.sphSurface" 2>&1
+        row="seed $b $integrator dp=$dp rc=$rc wall=${wall} ms $(grep -m1 -E '^Particles' "$run/log.sphSolve" | sed 's/  */ /g')"
+        for offset in 0 halfSpacing; do
+          sed -i -E "s/^( *heightOffset +)[^;]*;/\1$offset;/" "$run/system/sphErrorDict"
+          "$bin/sphError" -case "$run" > "$run/log.sphError.$offset" 2>&1
+          cp "$run/postProcessing/sphError/error.csv" "$res/seed_${b}_${integrator}_${dp}_$offset.error.csv" 2>/dev/null
+          row="$row | offset $offset: $(python3 tests/validation/errorWindows.py "$run/postProcessing/sphError/error.csv" 2>&1 | sed -E 's/Eq. 15 mean over //; s/ \([0-9]+ times\)//' | tr '\n' ' ')"
+        done
+        grep -A2 "guard failed" "$run/log.sphSolve" | tee -a "$log"
+        echo "$row" | tee -a "$log"
+        cp "$run/log.sphSolve" "$res/log.sphSolve.seed_${b}_${integrator}_$dp"
+      done
+    done
+  done
+  say "time to solution: the full runs without function objects, float, then double"
+  FULL_PLAIN=1 fullRuns float
+  FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
+  FULL_LIMIT=150 fullRuns double
+  FULL_LIMIT=150 FULL_INTEGRATOR=verlet fullRuns double
+  say "done (seedCounts)"
+  exit 0
+fi
+
 if [ "$mode" = features ]; then
   # The earlier builds read no function objects: the tutorial's controlDict without its `functions`.
   plain=/tmp/damBreak3D-plain
   rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
-  python3 -c "import re,sys; p=sys.argv[1]; s=open(p).read(); open(p,'w').write(re.sub(r'\nfunctions\n\{.*?\n\}\n', '\n', s, flags=re.S))" "$plain/system/controlDict"
+  stripFunctions "$plain/system/controlDict"
   compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
   say "boundaries at 1M fluid, float, 200 steps: repulsive (the tutorial) against dummy (the same case)"
   dummy=/tmp/damBreak3D-dummy
