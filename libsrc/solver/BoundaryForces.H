@@ -30,7 +30,7 @@ struct BoundaryForceSums {
         const int last = (item + 1) * forceChunk < f.n ? (item + 1) * forceChunk : f.n;
         for (int i = item * forceChunk; i < last; ++i) {
             const auto pi = fluidParticle<Real, Dim, S>(f, i);
-            forEachBoundaryNeighbour(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
+            forEachBoundaryNeighbour<true>(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
                 Vec<Real, Dim> a = Vec<Real, Dim>::zero();
                 Real densitySum = Real(0);
                 wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, a);

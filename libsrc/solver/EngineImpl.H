@@ -6,6 +6,7 @@
 #pragma once
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 #include "backends/HostBackend.H"
 #include "solver/BoundaryForces.H"
@@ -172,8 +173,7 @@ public:
         B::zero(words_, parity ? 0 : 2, 4);   // this step's maxima and guard word, next to each other
         sortFluid(earlierGuard);
         const SolidView<Real, Dim> solids = solidsAt(bodyHeight_);
-        B::max2Into(n_, thenReduce(unlessFailed(rates(solids), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
-                    words_.data() + maximaWord);
+        launchRates(solids, earlierGuard);
         Real words[wordCount];
         B::read(words_, words);
         report.earlierGuard = static_cast<int>(words[guardWord(parity ^ 1)]);
@@ -210,10 +210,9 @@ public:
         });
         if (traits_.evaluations == 2) {   // two-stage integrators: the predictor and the midpoint rates
             B::forEach(n_, PredictHalfStep<Real, Dim>{view(), Real(0.5 * dt), eos_});
-            // The midpoint rates' kernel is the first rates' (one rates kernel per scheme, for a block reduction's
-            // cost); its maxima, into the words already read, are not wanted.
-            B::max2Into(n_, thenReduce(unlessFailed(rates(solidsAt(midHeight)), earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
-                        words_.data() + maximaWord);
+            // The midpoint rates' kernel is the first rates' (one rates kernel per scheme and body shape, for a
+            // block reduction's cost); its maxima, into the words already read, are not wanted.
+            launchRates(solidsAt(midHeight), earlierGuard);
         }
         GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
                                     Real(params_.rho0 * (1 + params_.densityBand)), decomposed_};
@@ -466,11 +465,20 @@ private:
         return s;
     }
 
-    EvaluateRates<Real, Dim, S> rates(const SolidView<Real, Dim>& solids) {
-        return EvaluateRates<Real, Dim, S>{view(), grid_, cellStart_.data(), solids, pair_, wall_,
-                                           Real(params_.supportRadius() * params_.supportRadius()), gravity_,
-                                           params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
-                                           params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows};
+    // The rates with the CFL maxima into their words (backends' max2Into): the kernel without the body loop where
+    // the scene has no bodies (solver/Rates.H, withBodies).
+    void launchRates(const SolidView<Real, Dim>& solids, const Real* earlierGuard) {
+        const auto launch = [&](auto withBodies) {
+            const EvaluateRates<Real, Dim, S, decltype(withBodies)::value> rates{
+                view(), grid_, cellStart_.data(), solids, pair_, wall_,
+                Real(params_.supportRadius() * params_.supportRadius()), gravity_,
+                params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
+                params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows};
+            B::max2Into(n_, thenReduce(unlessFailed(rates, earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+                        words_.data() + maximaWord);
+        };
+        if (solids.groups > 1) launch(std::true_type{});
+        else launch(std::false_type{});
     }
 
     // Walls and each body become a group sorted by the group's own grid: walls on the domain grid, a body

@@ -27,15 +27,18 @@ SPH_HD SPH_INLINE typename FluidPair<Real, Dim, S>::Particle fluidParticle(const
 // boundary forces (solver/BoundaryForces.H) both visit the boundary this way, in the same order.
 // Fixed walls hold back the hydrostatic pressure, so their strength follows the depth (eps(z));
 // a moving body drives the fluid and must not sink through the surface layer: full strength.
-template <class Real, int Dim, class Wall, class Visit>
+// withBodies false visits the fixed walls alone (group 0, which never moves) for a scene without bodies: without
+// the loop over groups and their frames the float 3D rates kernel needs 48 registers instead of 56 (NOTES).
+template <bool withBodies, class Real, int Dim, class Wall, class Visit>
 SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, const Wall& wall, const Vec<Real, Dim>& x,
                                                 const Vec<Real, Dim>& u, const Visit& visit) {
     const Real wallEps = wall.depthFactor(x);
-    for (int g = 0; g < s.groups; ++g) {
+    const int groups = withBodies ? s.groups : 1;
+    for (int g = 0; g < groups; ++g) {
         const Real depthEps = g == 0 ? wallEps : Real(1);
         const SolidGroupView<Real, Dim>& group = s.group[g];
-        const Vec<Real, Dim> xg = x - group.displacement;
-        const Vec<Real, Dim> ug = u - group.velocity;
+        const Vec<Real, Dim> xg = withBodies ? x - group.displacement : x;
+        const Vec<Real, Dim> ug = withBodies ? u - group.velocity : u;
         int cg[Dim];
         group.grid.coords(xg, cg);
         group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
@@ -44,8 +47,9 @@ SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, c
     }
 }
 
-// Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the boundary's force).
-template <class Real, int Dim, class S>
+// Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the boundary's force); withBodies as
+// forEachBoundaryNeighbour's (the engine picks it by the scene, EngineImpl::launchRates).
+template <class Real, int Dim, class S, bool withBodies>
 struct EvaluateRates {
     FluidView<Real, Dim> f;
     CellGrid<Real, Dim> grid;
@@ -104,7 +108,7 @@ struct EvaluateRates {
         }, cutRows, pi.x);
 
         bool behind = false;
-        forEachBoundaryNeighbour(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
+        forEachBoundaryNeighbour<withBodies>(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
             behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, acceleration);
         });
 
