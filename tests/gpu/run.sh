@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress|features|seedCounts] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -16,7 +16,9 @@
 #   features: the builds against each other (3D float 1M), the repulsive and dummy boundaries and RK2 and Verlet at
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
-#             (Eq. 15, the surface at the centres and half a spacing above), then the full runs in double (issues 18, 20).
+#             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
+#   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
+#             double with each integrator, 4M and double 1M rows (issue 20).
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
 # results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
 set -u -o pipefail
@@ -194,12 +196,29 @@ if [ "$mode" = seedCounts ]; then
       done
     done
   done
+  say "still tanks to 20 s, 2D (dp 0.01) and 3D (dp 0.02), both boundary kinds (tests/validation/runBoundaries)"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries STILL_END=${STILL_END:-20} timeout 300 \
+    bash tests/validation/runBoundaries stillTank2D stillTank3D 2>&1 | tee -a "$log"
+  say "done (seedCounts)"
+  exit 0
+fi
+
+# timeToSolution: issue 20's GPU rows: the builds against each other at 1M (the rates kernel without the body loop),
+# where the step's time goes, the full runs without function objects (float) and in double, each integrator.
+if [ "$mode" = timeToSolution ]; then
+  plain=/tmp/damBreak3D-plain
+  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
+  stripFunctions "$plain/system/controlDict"
+  compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
+  kernelTimes
   say "time to solution: the full runs without function objects, float, then double"
   FULL_PLAIN=1 fullRuns float
   FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
-  FULL_LIMIT=150 fullRuns double
-  FULL_LIMIT=150 FULL_INTEGRATOR=verlet fullRuns double
-  say "done (seedCounts)"
+  FULL_PLAIN=1 FULL_LIMIT=150 fullRuns double
+  FULL_PLAIN=1 FULL_LIMIT=150 FULL_INTEGRATOR=verlet fullRuns double
+  bench 60 -case "$plain" -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
+  bench 60 -case "$plain" -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet
+  say "done (timeToSolution)"
   exit 0
 fi
 
