@@ -170,7 +170,7 @@ fi
 # table's double rows (issue 20).
 if [ "$mode" = seedCounts ]; then
   say "Scott Russell at the seed's counts: boundary x integrator x dp, Eq. 15 over [0.5, 2.15] and [1.5, 2.15] s"
-  for integrator in rungeKutta2 verlet; do
+  for integrator in ${SEED_INTEGRATORS:-rungeKutta2 verlet}; do
     for b in repulsive dummy; do
       for dp in ${SEED_DP:-0.0233 0.0158 0.0117 0.0062}; do
         run=/tmp/seed_${b}_${integrator}_$dp
@@ -180,7 +180,7 @@ if [ "$mode" = seedCounts ]; then
         sed -i "s/min (-0.05 -0.05)/min (-0.1 -0.1)/; s/max (4.05 0.8)/max (4.1 0.8)/" "$run/system/sphMakeCaseDict"
         "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1 || { tail -3 "$run/log.sphMakeCase" | tee -a "$log"; continue; }
         start=$(date +%s%N)
-        timeout 60 "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+        timeout ${SEED_LIMIT:-60} "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
         wall=$(( ($(date +%s%N) - start) / 1000000 ))
         "$bin/sphSurface" -case "$run" > "$run/log.sphSurface" 2>&1
         row="seed $b $integrator dp=$dp rc=$rc wall=${wall} ms $(grep -m1 -E '^Particles' "$run/log.sphSolve" | sed 's/  */ /g')"
