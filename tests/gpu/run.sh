@@ -55,7 +55,7 @@ appTests() {
   SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*:FunctionObjects.*:Warnings.*:Probes.*:DummyWall.*:Solids.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
-[ "$mode" = accuracy ] || [ "$mode" = compare ] || [ "$mode" = features ] || gpuTests
+case $mode in accuracy|compare|features|seedCounts|timeToSolution) ;; *) gpuTests ;; esac
 [ "$mode" = quick ] || [ "$mode" = perf ] && appTests
 
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
@@ -152,6 +152,15 @@ kernelTimes() {
   python3 tests/gpu/kernelTimes.py "$res/ncu_kernels.csv" 10 2>&1 | tee -a "$log"
 }
 
+# The builds against each other at 1M: the dam-break tutorial without its function objects, which the earlier
+# builds do not read ($plain, also for later rows).
+plain=/tmp/damBreak3D-plain
+compareBuilds() {
+  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
+  stripFunctions "$plain/system/controlDict"
+  compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
+}
+
 if [ "$mode" = compare ]; then   # the target's row and the launch-bound 2D row first
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   compareBase -case $sr -dp 0.0062 -backend cuda -steps 1000
@@ -206,10 +215,8 @@ fi
 # timeToSolution: issue 20's GPU rows: the builds against each other at 1M (the rates kernel without the body loop),
 # where the step's time goes, the full runs without function objects (float) and in double, each integrator.
 if [ "$mode" = timeToSolution ]; then
-  plain=/tmp/damBreak3D-plain
-  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
-  stripFunctions "$plain/system/controlDict"
-  compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
+  compareBuilds
+  gpuTests
   kernelTimes
   say "time to solution: the full runs without function objects, float, then double"
   FULL_PLAIN=1 fullRuns float
@@ -223,11 +230,7 @@ if [ "$mode" = timeToSolution ]; then
 fi
 
 if [ "$mode" = features ]; then
-  # The earlier builds read no function objects: the tutorial's controlDict without its `functions`.
-  plain=/tmp/damBreak3D-plain
-  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
-  stripFunctions "$plain/system/controlDict"
-  compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
+  compareBuilds
   say "boundaries at 1M fluid, float, 200 steps: repulsive (the tutorial) against dummy (the same case)"
   dummy=/tmp/damBreak3D-dummy
   rm -rf "$dummy" && cp -r $db "$dummy" && rm -rf "$dummy"/[0-9]* "$dummy"/log.* "$dummy"/constant/particleProperties
