@@ -205,7 +205,11 @@ if [ "$mode" = seedCounts ]; then
       done
     done
   done
-  say "still tanks to 20 s, 2D (dp 0.01) and 3D (dp 0.02), both boundary kinds (tests/validation/runBoundaries)"
+  say "Lobovsky et al. (2014) in 2D at dp 0.005 and 0.0025, the still tanks to 20 s (2D dp 0.01, 3D dp 0.02), both kinds"
+  for dp in 0.005 0.0025; do
+    SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries/lobovsky$dp LOBOVSKY_DP=$dp timeout 150 \
+      bash tests/validation/runBoundaries lobovsky2D 2>&1 | tee -a "$log"
+  done
   SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries STILL_END=${STILL_END:-20} timeout 300 \
     bash tests/validation/runBoundaries stillTank2D stillTank3D 2>&1 | tee -a "$log"
   say "done (seedCounts)"
