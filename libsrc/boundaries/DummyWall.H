@@ -8,9 +8,10 @@
 // a velocity for the pair's viscosity: no slip  u~_w = 2 u_wall - u_f (the Shepard average u_f of the fluid's,
 // Adami Eq. 22-23), free slip  u~_w = u_f mirrored across the wall (its normal part, relative to the wall,
 // reversed). The pair is the fluid pair of interactions/FluidPair.H with the wall particle's (rho, p, c, u~)
-// and the fluid's mass, as DualSPHysics treats its boundary particles (DBC, mDBC); density diffusion is a
-// fluid-fluid term and is left out. A wall particle with no fluid in its support, or whose extrapolated
-// pressure is below the background pressure, keeps that background (rho0): a wall that sucks the fluid in
+// and the fluid's mass (as DualSPHysics treats its boundary particles, DBC and mDBC), its continuity term then
+// taken with the wall's own velocity instead of u~; density diffusion is a fluid-fluid term and is left out. A
+// wall particle with no fluid in its support, or whose extrapolated pressure is below the background pressure,
+// keeps that background (rho0): a wall that sucks the fluid in
 // at a free surface makes it stick (Adami's walls are clamped the same way in most codes; mDBC clamps the
 // density at rho0); and a pair's pressure sum never goes below twice the background (a wall never pulls a
 // fluid particle whose own pressure is negative). A fluid particle that gets past the wall's surface anyway (a
@@ -142,7 +143,7 @@ struct DummyWall {
     // repulsive wall's crossing. A particle of a thin film running up a wall, where the pressure that holds it
     // off is near zero, can reach the first layer and come back (measured: 2D column collapse, dp 0.005).
     template <class Pair, class Particle>
-    SPH_HD SPH_INLINE bool interact(const Pair& pair, const Particle& pi, const Vec<Real, Dim>& xg, const Vec<Real, Dim>&,
+    SPH_HD SPH_INLINE bool interact(const Pair& pair, const Particle& pi, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug,
                                     const SolidView<Real, Dim>& s, int k, Real, Real& densitySum,
                                     Vec<Real, Dim>& acceleration) const {
         const Vec<Real, Dim> rij = xg - load<Real, Dim>(s.x, k);
@@ -160,6 +161,10 @@ struct DummyWall {
         pw.c = s.wallC[k];
         Real noDiffusion = Real(0);
         pair.template accumulate<false>(pi, pw, rij, r2, densitySum, noDiffusion, acceleration);
+        // The continuity equation sees the wall's own velocity (u_i - ug), not u~ (Adami's Eq. 22-23 are for the
+        // viscous term): with u~ a particle leaving a wall lost density twice as fast, and one shot out under the
+        // Scott Russell box where it stops fell to half of rho0 (dp 0.0062, NOTES).
+        densitySum += pair.mass * pair.kernel.gradFactor(r2) / pw.rho * dot(pw.u - (pi.u - ug), rij);
         const Vec<Real, Dim> n = load<Real, Dim>(s.normal, k);
         const Real psi = dot(rij, n);
         // The backstop: past the wall's surface (dp/2 in front of this layer's particle) a push along the normal,
