@@ -65,10 +65,9 @@ sr=tutorials/scottRussellWave2D
 db=tutorials/damBreak3D
 # -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
 srDp=0.0233,0.0158,0.0117,0.0062
-# A controlDict without its `functions` (the earlier builds read none; the plain solve's time).
-stripFunctions() {
-  python3 -c "import re,sys; p=sys.argv[1]; s=open(p).read(); open(p,'w').write(re.sub(r'\nfunctions\n\{.*?\n\}\n', '\n', s, flags=re.S))" "$1"
-}
+# removeFunctions (etc/RunFunctions): a controlDict without its `functions` (the earlier builds read none; the plain
+# solve's time).
+SPH_BUILD_DIR=$PWD/build-gpu . etc/RunFunctions
 # Full tutorial runs on the GPU in the given precisions (the issue's target: each under a minute).
 fullRuns() {
   say "full runs on the GPU"
@@ -80,7 +79,7 @@ fullRuns() {
       sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
       sed -i "s/^integrator .*/integrator      ${FULL_INTEGRATOR:-rungeKutta2};/" "$run/system/sphSchemes"
       # FULL_PLAIN=1: without the tutorial's function objects (probes every step cost a wait for the device each)
-      [ -n "${FULL_PLAIN:-}" ] && stripFunctions "$run/system/controlDict"
+      [ -n "${FULL_PLAIN:-}" ] && removeFunctions "$run/system/controlDict"
       "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
       start=$(date +%s%N)
       timeout ${FULL_LIMIT:-60} "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
@@ -131,7 +130,6 @@ rtve() { local name=$1 limit=$2; shift 2
 # sphError against another solitary-wave theory on runTimeVsError's kept runs (/tmp/NAME), each through a view
 # (etc/RunFunctions caseView: its times and surfaces linked, its own sphErrorDict), so the runs' Eq. 13 results stay.
 retheory() { local name=$1 theory=$2
-  SPH_BUILD_DIR=$PWD/build-gpu . etc/RunFunctions
   say "$name against the $theory solitary wave"
   for run in /tmp/$name/dp*; do
     case $run in *.vs_finest|*.firstOrder|*.thirdOrder) continue ;; esac
@@ -157,7 +155,7 @@ kernelTimes() {
 plain=/tmp/damBreak3D-plain
 compareBuilds() {
   rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
-  stripFunctions "$plain/system/controlDict"
+  removeFunctions "$plain/system/controlDict"
   compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
 }
 
