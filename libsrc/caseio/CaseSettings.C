@@ -280,7 +280,10 @@ ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bo
     snap.dimension = s.dimension;
     snap.time = s.time;
     const std::size_t nf = s.fluidCount(), ns = withSolids ? s.solidCount() : 0;
-    snap.position.reserve(3 * (nf + ns));
+    for (std::vector<double>* v : {&snap.position, &snap.velocity}) v->reserve(3 * (nf + ns));
+    for (std::vector<double>* v : {&snap.density, &snap.pressure}) v->reserve(nf + ns);
+    snap.kind.reserve(nf + ns);
+    snap.id.reserve(nf + ns);
     for (std::size_t i = 0; i < nf; ++i) {
         for (int d = 0; d < 3; ++d) {
             snap.position.push_back(d < s.dimension ? s.position[d][i] : 0.0);

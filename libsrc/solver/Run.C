@@ -13,6 +13,7 @@
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
 #include "caseio/TimeDirectories.H"
+#include "core/BackgroundTask.H"
 #include "core/FatalError.H"
 #include "core/Text.H"
 #include "functionObjects/FunctionObjectList.H"
@@ -174,8 +175,34 @@ int runSolve(const SolveOptions& o) {
         lastProgressWall = w;
     };
 
-    double firstDeltaT = 0, stepSeconds = 0;
-    functions.execute(*engine, startStep, startTime);
+    double firstDeltaT = 0, stepSeconds = 0, writeSeconds = 0, functionSeconds = 0;
+    // Runs f and adds its wall time to `into`: the end-of-run summary says where the time went.
+    auto timed = [](double& into, auto&& f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        f();
+        into += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    // A serial run writes its time directories beside the loop (core/BackgroundTask.H): the loop downloads the
+    // state, hands a copy over and steps on. A decomposed run's ranks meet in written(), so it writes in the loop.
+    CaseState writing;
+    BackgroundTask writer;
+    auto writeTime = [&] {
+        timed(writeSeconds, [&] {
+            partition->owned(*engine, state);
+            if (o.parallel) {
+                writeParticleTime(root, state, params, partition->showsSolids());
+                partition->written(caseDir);
+                return;
+            }
+            writer.wait();
+            writing = state;
+            writer.start([&] {
+                writeParticleTime(root, writing, params, partition->showsSolids());
+                partition->written(caseDir);
+            });
+        });
+    };
+    timed(functionSeconds, [&] { functions.execute(*engine, startStep, startTime); });
     while (engine->time() < control.endTime) {
         const double wi = control.writeInterval;
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
@@ -213,6 +240,7 @@ int runSolve(const SolveOptions& o) {
                           : diagnoseGuard(state, params, control.densityBand, engine->particlesBehindWalls());
             engine->restorePreviousStep();
             partition->owned(*engine, state);
+            writer.wait();   // the last good state may have the name of the time directory in flight
             writeParticleTime(root, state, params, partition->showsSolids());
             partition->written(caseDir);
             if (localGuard || (collapsed && partition->master()))
@@ -223,11 +251,9 @@ int runSolve(const SolveOptions& o) {
             return 3;
         }
         partition->exchange(*engine);
-        functions.execute(*engine, startStep + steps, engine->time());
+        timed(functionSeconds, [&] { functions.execute(*engine, startStep + steps, engine->time()); });
         if (engine->time() == nextWrite || flags[1]) {
-            partition->owned(*engine, state);
-            writeParticleTime(root, state, params, partition->showsSolids());
-            partition->written(caseDir);
+            writeTime();
             report(true);
             if (control.runTimeModifiable)
                 for (const std::string& change : rereadControlDict(caseDir, control)) log << change << "\n" << std::endl;
@@ -236,6 +262,7 @@ int runSolve(const SolveOptions& o) {
         }
         if (flags[1]) {
             functions.end(*engine, startStep + steps, engine->time());
+            writer.wait();
             if (partition->master())
                 std::cerr << "\n" << fatalPrefix() << "\nstopped by signal "
                           << (flags[1] == SIGINT ? "SIGINT" : "SIGTERM") << " at Time = " << timeName(engine->time())
@@ -245,13 +272,17 @@ int runSolve(const SolveOptions& o) {
         }
     }
 
-    functions.end(*engine, startStep + steps, engine->time());
+    timed(functionSeconds, [&] { functions.end(*engine, startStep + steps, engine->time()); });
+    timed(writeSeconds, [&] { writer.wait(); });
     const double w = wall();
     const std::string series = partition->written(caseDir);
     log << "End of run: " << steps << " steps to Time = " << timeName(engine->time()) << ", " << total
         << " particles\nMean steps/s = " << steps / std::max(1e-9, w) << "  particle-steps/s = "
         << steps * double(total) / std::max(1e-9, w) << "\nExecutionTime = "
-        << double(std::clock() - cpuStart) / CLOCKS_PER_SEC << " s  ClockTime = " << std::lround(w) << " s\n";
+        << double(std::clock() - cpuStart) / CLOCKS_PER_SEC << " s  ClockTime = " << std::lround(w) << " s\n"
+        << std::fixed << std::setprecision(2) << "Wall time in steps " << stepSeconds << " s, writing " << writeSeconds
+        << " s (and " << writer.seconds() << " s beside the steps), function objects " << functionSeconds << " s, other " << w - stepSeconds - writeSeconds - functionSeconds
+        << " s\n" << std::defaultfloat << std::setprecision(6);
     partition->summary(log, stepSeconds);
     log << "Results: " << series << "\n\nEnd\n" << std::endl;
     return 0;

@@ -18,7 +18,7 @@
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
-#             double with each integrator, 4M and double 1M rows (issue 20).
+#             double and with them in float, each integrator, 4M and double 1M rows (issue 20).
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
 # results.tgz (everything else, packed again at every section, so a call cut short still returns it) come back.
 set -u -o pipefail
@@ -85,7 +85,7 @@ fullRuns() {
       timeout ${FULL_LIMIT:-60} "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
       end=$(date +%s%N)
       echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2}${FULL_PLAIN:+ (no function objects)} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
-      grep -E "^(End of run|Mean steps)" "$run/log.sphSolve" | tee -a "$log"
+      grep -E "^(End of run|Mean steps|Wall time)" "$run/log.sphSolve" | tee -a "$log"
       mkdir -p "$res/$(basename "$run")" && cp -r "$run/postProcessing" "$run/log.sphSolve" "$res/$(basename "$run")/" 2>/dev/null
     done
   done
@@ -215,7 +215,8 @@ if [ "$mode" = seedCounts ]; then
 fi
 
 # timeToSolution: issue 20's GPU rows: the builds against each other at 1M (the rates kernel without the body loop),
-# where the step's time goes, the full runs without function objects (float) and in double, each integrator.
+# where the step's time goes, the full runs without function objects (float) and in double, each integrator, and
+# with them in float (each run's log says how its wall time divides between steps, writing and function objects).
 if [ "$mode" = timeToSolution ]; then
   compareBuilds
   gpuTests
@@ -223,6 +224,9 @@ if [ "$mode" = timeToSolution ]; then
   say "time to solution: the full runs without function objects, float, then double"
   FULL_PLAIN=1 fullRuns float
   FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
+  say "the tutorials as they are (with their function objects), float"
+  fullRuns float
+  FULL_INTEGRATOR=verlet fullRuns float
   FULL_PLAIN=1 FULL_LIMIT=150 fullRuns double
   FULL_PLAIN=1 FULL_LIMIT=150 FULL_INTEGRATOR=verlet fullRuns double
   bench 60 -case "$plain" -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
