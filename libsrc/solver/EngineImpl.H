@@ -93,6 +93,7 @@ private:
     }
 
     void uploadFluid(const CaseState& s) {
+        binning_ = Binning::none;
         n_ = static_cast<int>(s.fluidCount());
         std::vector<Packed4<Real>> xRho(n_), uP(n_);
         for (int i = 0; i < n_; ++i) {
@@ -171,6 +172,7 @@ public:
         const unsigned parity = sorts_ & 1;
         const Real* earlierGuard = words_.data() + guardWord(parity ^ 1);
         B::zero(words_, parity ? 0 : 2, 4);   // this step's maxima and guard word, next to each other
+        binning_ = Binning::none;
         sortFluid(earlierGuard);
         const SolidView<Real, Dim> solids = solidsAt(bodyHeight_);
         launchRates(solids, earlierGuard);
@@ -232,6 +234,10 @@ public:
         time_ = dt == untilWrite ? writeTime : time_ + dt;
         previousDeltaT_ = dt;
         ++step_;
+        // A particle moved by |u| dt + |a| dt^2 / 2 at most in the step (midpoint or not), below (c + |u|) dt while
+        // the step changes no particle's speed by more than the sound speed (a weakly compressible run's premise).
+        binning_ = Binning::stepStart;
+        stepDisplacement_ = dt * report.maxSignal;
         return report;
     }
 
@@ -243,6 +249,7 @@ public:
 
     // The start-of-step state is still in x0/u0/rho0 (the step only wrote the current state after it).
     void restorePreviousStep() override {
+        binning_ = Binning::none;
         B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
         B::zero(words_, 0, wordCount);
         time_ = last_.time;
@@ -273,24 +280,39 @@ public:
     }
 
     // ---- Sampling at points (Engine::sample, solver/Sampling.H) ----------------------------------------------
-    // The fluid is binned by its current positions into the cell arrays (cell_, order_, cellStart_ and the sort's
-    // scratch): between steps nothing reads them, and the next step's sort rewrites them from the same positions,
-    // so a run that samples is bit for bit the run that does not (test). Cost a call: one cell pass and one sort
-    // of the fluid, then one thread a point; the points' two small arrays grow to the largest call and are not
-    // counted in deviceBytes (a few kB).
+    // Right after a step the cell arrays still bin the fluid as the step's sort left it, in cell order by the
+    // step's start positions: the points search that binning as many cells wider as a particle can have moved
+    // since (one at the tutorials' CFL numbers), and the call is one launch and one wait for the device. Otherwise
+    // (after an upload, a failed step, or a displacement of more than two cells) the fluid is first binned by its
+    // current positions into cell_, order_, cellStart_ and the sort's scratch, which nothing reads between steps
+    // and the next sort rewrites from the same positions. Either way a run that samples is bit for bit the run that
+    // does not (test), and the sums are the same to rounding (the order they are added in differs; test). The
+    // points' two small arrays grow to the largest call and are not counted in deviceBytes (a few kB); the points
+    // are uploaded only when they differ from the last call's.
     std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
         std::vector<PointSums> result(points.size());
         if (points.empty()) return result;
-        binByCurrentPositions();
+        CellGrid<Real, Dim> grid = grid_;
+        const int* order = nullptr;   // the fluid in cell order
+        const double widen = binning_ == Binning::stepStart ? std::ceil(stepDisplacement_ * double(grid_.invCellSize)) : 3;
+        if (widen <= 2) {
+            grid.reach += static_cast<int>(widen);
+        } else {
+            if (binning_ != Binning::current) binByCurrentPositions();
+            order = order_.data();
+        }
         constexpr int width = sampleWidth<Dim>;
-        std::vector<Real> xs(std::max(points.size() * Dim, samplePoints_.size()));
+        std::vector<Real> xs(std::max(points.size() * Dim, samplePoints_.size()));   // the array never shrinks
         for (std::size_t k = 0; k < points.size(); ++k)
             for (int d = 0; d < Dim; ++d) xs[k * Dim + d] = Real(points[k][d]);
-        B::upload(samplePoints_, xs);
+        if (xs != uploadedPoints_) {
+            B::upload(samplePoints_, xs);
+            uploadedPoints_ = xs;
+        }
         if (sampleSums_.size() < points.size() * width) sampleSums_.resize(points.size() * width);
         const Real support = Real(params_.supportRadius());
         B::forEach(static_cast<int>(points.size()),
-                   SamplePoint<Real, Dim, typename S::Kernel>{view(), grid_, cellStart_.data(), order_.data(), samplePoints_.data(),
+                   SamplePoint<Real, Dim, typename S::Kernel>{view(), grid, cellStart_.data(), order, samplePoints_.data(),
                                                                sampleSums_.data(), pair_.kernel, support * support, Real(params_.mass),
                                                                Tait<double>(params_.rho0, params_.P0, params_.gamma, params_.chi)});
         std::vector<double> sums;
@@ -344,8 +366,15 @@ private:
     void binByCurrentPositions() {
         B::forEach(n_, AssignCell<Real, Dim>{view(), grid_});
         B::sortByKey(n_, grid_.cellCount(), cell_.data(), order_, cellStart_, sortScratch_);
+        binning_ = Binning::current;
     }
 
+    // What the cell arrays bin between steps (sample()): the step's sort (each particle since moved by at most
+    // stepDisplacement_), the current positions through order_, or nothing sample() can use.
+    enum class Binning { none, stepStart, current };
+    Binning binning_ = Binning::none;
+    double stepDisplacement_ = 0;
+    std::vector<Real> uploadedPoints_;   // what samplePoints_ holds
     Array<Real> samplePoints_;
     Array<double> sampleSums_, forceSums_;
 

@@ -5,7 +5,8 @@
 //                                             0 beyond a support from it)
 // and the same weights times p_j (from rho_j by the equation of state, in double, as the written fields are),
 // rho_j and u_j. The sums are in double whatever the run's precision (a few hundred points: the cost is nil).
-// The grid's cells must bin the particles by their current positions (EngineImpl::sample re-bins them first).
+// The grid's cells bin the particles by their current positions, or by where they were at the step's sort with the
+// grid's reach widened by as many cells as they can have moved since (EngineImpl::sample).
 #pragma once
 #include "eos/Tait.H"
 #include "grid/CellGrid.H"
@@ -21,8 +22,8 @@ template <class Real, int Dim, class Kernel>
 struct SamplePoint {
     FluidView<Real, Dim> f;
     CellGrid<Real, Dim> grid;
-    const int* cellStart;   // of the binning by current positions
-    const int* order;       // sorted position -> particle
+    const int* cellStart;   // of a binning that holds every particle within `grid.reach` cells of its own
+    const int* order;       // sorted position -> particle; null: the fluid is stored in cell order
     const Real* points;     // Dim numbers a point
     double* sums;           // sampleWidth<Dim> numbers a point
     Kernel kernel;
@@ -45,7 +46,7 @@ struct SamplePoint {
         grid.coords(x, c);
         grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
             for (int s = begin; s < end; ++s) {
-                const int j = order[s];
+                const int j = order ? order[s] : s;
                 const Packed4<Real> xRho = f.xRho[j];
                 const Vec<Real, Dim> r = x - vectorPart<Real, Dim>(xRho);
                 const Real r2 = dot(r, r);

@@ -137,6 +137,46 @@ TEST(Probes, OneDropIsNotTheSurfaceAndSamplingLeavesTheStateAsItWas) {
     EXPECT_TRUE(std::isnan(sph::surfaceLevel({0, 0.3, 0.4}, 1.0, 0.1, 0.25)));
 }
 
+// Right after a step the engine samples through the step's own binning, widened by the cells a particle can have
+// moved since (EngineImpl::sample); a fresh engine loaded with the same state bins it anew. Both must find the same
+// particles: the sums agree to rounding at points all over a fast-moving fluid (a particle missed at the support's
+// edge is 1e-6 of the weight or more at this motion; without the widening dozens of points fail).
+TEST(Probes, SamplingAfterAStepEqualsSamplingTheStateBinnedAfresh) {
+    TempDir dir("probesBinning");
+    makeTank(dir.path);
+    const sph::PhysicsParameters params = sph::readPhysics(dir.path);
+    sph::CaseState s = sph::readTimeState(dir.path, "0", params);
+    for (std::size_t i = 0; i < s.fluidCount(); ++i) {   // a swirl: particles cross cells in every direction
+        s.velocity[0][i] = 8 * std::sin(7 * s.position[1][i]);
+        s.velocity[1][i] = 8 * std::cos(9 * s.position[0][i]);
+    }
+    const std::unique_ptr<sph::Engine> stepped = sph::makeHostEngine(8, params);
+    stepped->upload(s);
+    sph::TimeStepControl control;
+    control.maxCFL = 0.8;   // RK2's largest stable CFL number (NOTES): a step moves a particle by up to 0.2 h
+    for (int n = 0; n < 10; ++n) stepped->step(control, 1e9);
+    std::vector<std::array<double, 3>> points;
+    for (double x = 0.01; x < 0.4; x += dp / 3)
+        for (double z = 0.005; z < depth + 2 * dp; z += dp / 3) points.push_back({x, z, 0});
+    const std::vector<sph::PointSums> afterStep = stepped->sample(points);
+    sph::CaseState now;
+    stepped->download(now);
+    const std::unique_ptr<sph::Engine> fresh = sph::makeHostEngine(8, params);
+    fresh->upload(now);
+    const std::vector<sph::PointSums> binned = fresh->sample(points);
+    ASSERT_EQ(afterStep.size(), binned.size());
+    int inFluid = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        SCOPED_TRACE("point " + std::to_string(points[k][0]) + " " + std::to_string(points[k][1]));
+        inFluid += binned[k].weight > 0.5;
+        EXPECT_NEAR(afterStep[k].weight, binned[k].weight, 1e-13);
+        EXPECT_NEAR(afterStep[k].density, binned[k].density, 1e-13 * rho0);
+        EXPECT_NEAR(afterStep[k].pressure, binned[k].pressure, 1e-13 * rho0 * g * depth);
+        for (int d = 0; d < 2; ++d) EXPECT_NEAR(afterStep[k].velocity[d], binned[k].velocity[d], 1e-13);
+    }
+    EXPECT_GT(inFluid, 200);
+}
+
 // A run to 0.05 and its restart to 0.1 write the files of the run to 0.1 in one go (no duplicated times).
 TEST(Probes, RestartedFilesEqualTheUninterruptedOnes) {
     TempDir whole("probesWhole"), split("probesSplit");
