@@ -1,4 +1,5 @@
 #include "caseio/StateFile.H"
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -25,28 +26,44 @@ struct Header {
     std::uint64_t payloadBytes, checksum;
 };
 
-// FNV-1a: cheap, and enough to catch a truncated or overwritten payload.
-std::uint64_t fnv1a(const std::vector<char>& bytes) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (char c : bytes) {
-        h ^= static_cast<unsigned char>(c);
+// FNV-1a: cheap, and enough to catch a truncated or overwritten payload (its offset basis is this format's own,
+// not FNV's; etc/python/sphState.py uses the same).
+constexpr std::uint64_t fnvBasis = 1469598103934665603ull;
+std::uint64_t fnv1a(std::uint64_t h, const char* bytes, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+        h ^= static_cast<unsigned char>(bytes[k]);
         h *= 1099511628211ull;
     }
     return h;
 }
 
-class Payload {
+// Writes the payload's arrays straight to the file as it hashes them: no copy of the whole payload in memory (at
+// 1.2M particles building that 72 MB buffer took 0.7 s of fresh pages here; a 400M-particle case's is 20 GB).
+class PayloadWriter {
 public:
+    explicit PayloadWriter(std::ofstream& out) : out_(out) {}
     template <class T>
     void put(const std::vector<T>& v) {
-        const char* p = reinterpret_cast<const char*>(v.data());
-        bytes.insert(bytes.end(), p, p + v.size() * sizeof(T));
+        write(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     }
     void putReal(const std::vector<double>& v, int precisionBytes) {
-        if (precisionBytes == 4) put(std::vector<float>(v.begin(), v.end()));
-        else put(v);
+        if (precisionBytes != 4) return put(v);
+        float chunk[4096];
+        for (std::size_t first = 0; first < v.size(); first += 4096) {
+            const std::size_t n = std::min<std::size_t>(4096, v.size() - first);
+            for (std::size_t k = 0; k < n; ++k) chunk[k] = static_cast<float>(v[first + k]);
+            write(reinterpret_cast<const char*>(chunk), n * sizeof(float));
+        }
     }
-    std::vector<char> bytes;
+    std::uint64_t checksum = fnvBasis, bytes = 0;
+
+private:
+    void write(const char* p, std::size_t n) {
+        checksum = fnv1a(checksum, p, n);
+        out_.write(p, static_cast<std::streamsize>(n));
+        bytes += n;
+    }
+    std::ofstream& out_;
 };
 
 class Reader {
@@ -88,17 +105,6 @@ double stateFileBytes(int dimension, int precisionBytes, double fluid, double so
 
 void writeStateFile(const std::string& path, const CaseState& s) {
     const int dim = s.dimension, prec = s.precisionBytes;
-    Payload p;
-    for (int d = 0; d < dim; ++d) p.put(s.position[d]);
-    for (int d = 0; d < dim; ++d) p.putReal(s.velocity[d], prec);
-    p.putReal(s.density, prec);
-    p.put(s.fluidId);
-    for (int d = 0; d < dim; ++d) p.put(s.solidPosition[d]);
-    for (int d = 0; d < dim; ++d) p.put(s.solidNormal[d]);
-    p.put(s.solidBody);
-    p.put(s.solidId);
-    p.put(s.bodyHeight);
-
     Header h{};
     std::memcpy(h.magic, magic, sizeof magic);
     h.version = formatVersion;
@@ -110,12 +116,27 @@ void writeStateFile(const std::string& path, const CaseState& s) {
     h.time = s.time;
     h.previousDeltaT = s.previousDeltaT;
     h.step = s.step;
-    h.payloadBytes = p.bytes.size();
-    h.checksum = fnv1a(p.bytes);
+    h.payloadBytes = payloadSize(dim, prec, h.fluid, h.solid, h.bodies);
 
+    // The header goes first with the checksum still open, and again once the payload is written and hashed.
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(&h), sizeof h);
-    out.write(p.bytes.data(), static_cast<std::streamsize>(p.bytes.size()));
+    PayloadWriter p(out);
+    for (int d = 0; d < dim; ++d) p.put(s.position[d]);
+    for (int d = 0; d < dim; ++d) p.putReal(s.velocity[d], prec);
+    p.putReal(s.density, prec);
+    p.put(s.fluidId);
+    for (int d = 0; d < dim; ++d) p.put(s.solidPosition[d]);
+    for (int d = 0; d < dim; ++d) p.put(s.solidNormal[d]);
+    p.put(s.solidBody);
+    p.put(s.solidId);
+    p.put(s.bodyHeight);
+    if (p.bytes != h.payloadBytes)
+        throw FatalError(where(path, 0) + "particle arrays of unequal lengths (" + std::to_string(p.bytes) + " bytes, " +
+                         std::to_string(h.payloadBytes) + " expected): not written");
+    h.checksum = p.checksum;
+    out.seekp(0);
+    out.write(reinterpret_cast<const char*>(&h), sizeof h);
     out.close();
     if (!out) throw FatalError(where(path, 0) + "cannot write particle file");
 }
@@ -141,7 +162,7 @@ CaseState readStateFile(const std::string& path) {
     if (static_cast<std::uint64_t>(in.gcount()) != h.payloadBytes)
         throw FatalError(where(path, 0) + "particle file is truncated: " + std::to_string(in.gcount()) + " of " +
                          std::to_string(h.payloadBytes) + " payload bytes");
-    if (fnv1a(bytes) != h.checksum) throw FatalError(where(path, 0) + "particle file is corrupt (checksum mismatch)");
+    if (fnv1a(fnvBasis, bytes.data(), bytes.size()) != h.checksum) throw FatalError(where(path, 0) + "particle file is corrupt (checksum mismatch)");
 
     CaseState s;
     s.dimension = h.dimension;

@@ -1,5 +1,6 @@
 #include "solver/Benchmark.H"
 #include <omp.h>
+#include <sys/resource.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -139,8 +140,19 @@ int runBenchmark(const BenchmarkOptions& o) {
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
+    // Seconds since t0, and the process's peak resident memory so far: the set-up's cost at a large count.
+    auto since = [](std::chrono::steady_clock::time_point t0) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    auto peakGiB = [] {
+        rusage u{};
+        getrusage(RUSAGE_SELF, &u);
+        return u.ru_maxrss / 1048576.0;   // kB on Linux
+    };
     for (double dp : spacings) {
+        auto t0 = std::chrono::steady_clock::now();
         MadeCase made = makeCase(caseDir, dp);
+        const double madeSeconds = since(t0);
         PhysicsParameters p = made.parameters;
         readSchemes(caseDir, p);
         const std::vector<int> cellChoices = o.cellsPerSupport.empty() ? std::vector<int>{p.cellsPerSupport} : o.cellsPerSupport;
@@ -152,7 +164,10 @@ int runBenchmark(const BenchmarkOptions& o) {
             if (chunk < 0 || chunk > maxNeighbourChunk)
                 throw FatalError("-chunk: expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) +
                                  ", got " + std::to_string(chunk));
+        t0 = std::chrono::steady_clock::now();
         const std::size_t interactions = countInteractions(made.state, p);
+        std::printf("set-up dp %g: %zu particles made in %.2f s, pairs counted in %.2f s, host memory peak %.2f GiB\n", made.parameters.dp,
+                    made.state.fluidCount() + made.state.solidCount(), madeSeconds, since(t0), peakGiB());
         const std::vector<std::string> integratorChoices = o.integrators.empty() ? std::vector<std::string>{p.integrator} : o.integrators;
         struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, threads; };
         std::vector<Row> rows;
@@ -172,14 +187,14 @@ int runBenchmark(const BenchmarkOptions& o) {
             if (row.threads > 0) omp_set_num_threads(row.threads);
             const Backend backend = row.backend == "cuda" ? Backend::cuda : Backend::cpu;
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
-            CaseState state = made.state;
-            engine->upload(state);
+            t0 = std::chrono::steady_clock::now();
+            engine->upload(made.state);
+            const double uploadSeconds = since(t0);
             const TimedSample sample = timeSteps(*engine, TimeStepControl(), 5, o.steps, 1e30,
                                                  "a benchmark step (" + row.precision + ", " + row.backend + ", " +
                                                      row.integrator + ", dp " + std::to_string(dp) + ")");
             const double wall = sample.seconds;
-            engine->download(state);
-            const std::size_t nf = state.fluidCount(), total = nf + state.solidCount();
+            const std::size_t nf = made.state.fluidCount(), total = nf + made.state.solidCount();
             const double msStep = 1e3 * wall / o.steps, pps = total * o.steps / wall;
             const double pairsPerSecond = double(interactions) * sample.evaluations / wall;   // per evaluation made
             const double bytes = double(engine->deviceBytes()) / total;
@@ -187,6 +202,8 @@ int runBenchmark(const BenchmarkOptions& o) {
             std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %-11.11s %3d %3d %3d %6s %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
                         p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.integrator.c_str(), row.threads, row.cells,
                         row.chunk, rowsName, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
+            if (uploadSeconds > 0.5)   // a large case: what its loading cost
+                std::printf("  (loaded in %.2f s, host memory peak %.2f GiB)\n", uploadSeconds, peakGiB());
             std::fflush(stdout);
             if (csv)
                 csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << row.precision << ","

@@ -171,6 +171,9 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s) {
     writer->SetInputData(poly);
     writer->SetDataModeToBinary();
     writer->SetCompressorTypeToZLib();
+    // zlib's fastest level: at 1.2M particles 0.64 s against 1.1-1.5 s at VTK's default (5), the file 4 % larger
+    // (13.1 against 12.6 MB); level 9 took 12.9 s for 12.5 MB (this workstation, 2026-12-17, NOTES).
+    writer->SetCompressionLevel(1);
     if (writer->Write() != 1 || errors.failed()) {
         std::remove(tmp.c_str());
         throw FatalError(where(path, 0) + "cannot write VTK file" + errors.detail());
