@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -17,6 +17,7 @@
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
+#   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
 #             double and with them in float, each integrator, 4M and double 1M rows (issue 20).
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
@@ -232,6 +233,21 @@ if [ "$mode" = timeToSolution ]; then
   bench 60 -case "$plain" -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
   bench 60 -case "$plain" -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet
   say "done (timeToSolution)"
+  exit 0
+fi
+
+# scale: issue 20's largest dam break for the card (target >= 400M particles, <= 150 B a particle), float, RK2, 100
+# steps after 5, the set-up's time and host memory in sphBenchmark's lines; SCALE_DP (default 0.000572: about 400M
+# fluid) and SCALE_LIMIT (s, default 480) for a card or a call with less room.
+if [ "$mode" = scale ]; then
+  say "scale: the dam break at dp ${SCALE_DP:-0.000572}, float, RK2, 100 steps"
+  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
+  removeFunctions "$plain/system/controlDict"
+  nvidia-smi --query-gpu=memory.used,memory.total --format=csv | tee -a "$log"
+  start=$(date +%s)
+  bench "${SCALE_LIMIT:-480}" -case "$plain" -dp "${SCALE_DP:-0.000572}" -backend cuda -precision float -steps 100
+  echo "scale: rc $? after $(( $(date +%s) - start )) s" | tee -a "$log"
+  say "done (scale)"
   exit 0
 fi
 
