@@ -221,17 +221,17 @@ fi
 if [ "$mode" = timeToSolution ]; then
   compareBuilds
   gpuTests
-  kernelTimes
-  say "time to solution: the full runs without function objects, float, then double"
-  FULL_PLAIN=1 fullRuns float
-  FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
   say "the tutorials as they are (with their function objects), float"
   fullRuns float
   FULL_INTEGRATOR=verlet fullRuns float
-  FULL_PLAIN=1 FULL_LIMIT=150 fullRuns double
-  FULL_PLAIN=1 FULL_LIMIT=150 FULL_INTEGRATOR=verlet fullRuns double
+  say "time to solution: the full runs without function objects, float, then double"
+  FULL_PLAIN=1 fullRuns float
+  FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
   bench 60 -case "$plain" -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
   bench 60 -case "$plain" -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet
+  FULL_PLAIN=1 FULL_LIMIT=150 fullRuns double
+  FULL_PLAIN=1 FULL_LIMIT=150 FULL_INTEGRATOR=verlet fullRuns double
+  kernelTimes
   say "done (timeToSolution)"
   exit 0
 fi
