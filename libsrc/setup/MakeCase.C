@@ -56,25 +56,41 @@ struct FluidLattice {
     double top = -1e300;   // the highest corner of the points' cells along up: the free surface
 };
 
+// Rows of the lattice (along x) are filled in parallel, each at its place in the order of a serial fill: a count
+// pass, a prefix sum, then the fill at the offsets, so the points (and every run from them) do not depend on the
+// thread count. A 400M-particle case is some 2.5 x 10^5 rows (NOTES: the case set-up at scale).
 FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double, 3>& up) {
     const int dim = shape.dimension();
     const Bounds extent = shape.bounds();
     const std::array<long long, 3> n = latticeRows(shape, dp);
+    const long long rows = n[1] * n[2];
+    // Lattice point i of a row at lo + (idx + 1/2) dp (corner -1), or a corner of its cell at lo + (idx + 0 or 1) dp.
+    auto at = [&](long long i, long long row, int corner) {
+        const long long idx[3] = {i, row % n[1], row / n[1]};
+        Point x{0, 0, 0};
+        for (int d = 0; d < dim; ++d) x[d] = extent.lo[d] + (idx[d] + (corner < 0 ? 0.5 : double((corner >> d) & 1))) * dp;
+        return x;
+    };
+    auto point = [&](long long i, long long row) { return at(i, row, -1); };
+    std::vector<std::size_t> offset(rows + 1, 0);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (long long row = 0; row < rows; ++row)
+        for (long long i = 0; i < n[0]; ++i) offset[row + 1] += shape.contains(point(i, row), 0);
+    for (long long row = 0; row < rows; ++row) offset[row + 1] += offset[row];
     FluidLattice out;
-    for (long long k = 0; k < n[2]; ++k)
-        for (long long j = 0; j < n[1]; ++j)
-            for (long long i = 0; i < n[0]; ++i) {
-                const long long idx[3] = {i, j, k};
-                Point x{0, 0, 0};
-                for (int d = 0; d < dim; ++d) x[d] = extent.lo[d] + (idx[d] + 0.5) * dp;
-                if (!shape.contains(x, 0)) continue;
-                out.points.push_back(x);
-                for (int corner = 0; corner < (1 << dim); ++corner) {
-                    Point c{0, 0, 0};
-                    for (int d = 0; d < dim; ++d) c[d] = extent.lo[d] + (idx[d] + ((corner >> d) & 1)) * dp;
-                    out.top = std::max(out.top, heightAlong(up, c));
-                }
-            }
+    out.points.resize(offset[rows]);
+    double top = -1e300;
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : top)
+    for (long long row = 0; row < rows; ++row) {
+        std::size_t next = offset[row];
+        for (long long i = 0; i < n[0]; ++i) {
+            const Point x = point(i, row);
+            if (!shape.contains(x, 0)) continue;
+            out.points[next++] = x;
+            for (int corner = 0; corner < (1 << dim); ++corner) top = std::max(top, heightAlong(up, at(i, row, corner)));
+        }
+    }
+    out.top = top;
     return out;
 }
 
@@ -248,27 +264,40 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
     const Tait<double> eos(p.rho0, p.P0, p.gamma, p.chi);
     for (const CaseLayout::Part& block : layout.fluid) {
         const FluidLattice lattice = fluidLattice(*block.shape, p.dp, up);
-        std::size_t inSolids = 0;
-        for (const Point& x : lattice.points) {
+        const long long m = static_cast<long long>(lattice.points.size());
+        // Which points stay and their densities, in parallel; then appended in the lattice's order.
+        std::vector<char> keep(m);
+        std::vector<double> density(m);
+        long long inSolids = 0;
+#pragma omp parallel for schedule(dynamic, 4096) reduction(+ : inSolids)
+        for (long long q = 0; q < m; ++q) {
+            const Point& x = lattice.points[q];
             bool covered = false;
             for (const CaseLayout::Part& b : layout.bodies) covered = covered || b.shape->contains(x, 0.5 * p.dp);
             bool solid = false;
             for (const CaseLayout::Part& b : layout.solids) solid = solid || b.shape->contains(x, 0.5 * p.dp * (1 - 1e-6));
             inSolids += solid;
-            if (covered || solid) continue;
-            for (int d = 0; d < dim; ++d) {
-                s.position[d].push_back(x[d]);
-                s.velocity[d].push_back(0.0);
-            }
-            const double density = eos.density(p.chi + p.rho0 * g * (lattice.top - heightAlong(up, x)));
-            if (!std::isfinite(density)) {
+            keep[q] = !covered && !solid;
+            density[q] = eos.density(p.chi + p.rho0 * g * (lattice.top - heightAlong(up, x)));
+        }
+        const std::size_t before = s.fluidCount();
+        const std::size_t kept = before + static_cast<std::size_t>(std::count(keep.begin(), keep.end(), char(1)));
+        for (int d = 0; d < dim; ++d) {
+            s.position[d].reserve(kept);
+            s.velocity[d].resize(kept, 0.0);
+        }
+        s.density.reserve(kept);
+        for (long long q = 0; q < m; ++q) {
+            if (!keep[q]) continue;
+            if (!std::isfinite(density[q])) {
                 const Dictionary properties = Dictionary::readFile(caseDir + "/constant/fluidProperties");
                 properties.fail("gravity", "the hydrostatic pressure rho0 |g| depth in fluid block '" + block.name +
                                                "' overflows the equation of state (|g| = " + std::to_string(g) + ")");
             }
-            s.density.push_back(density);
+            for (int d = 0; d < dim; ++d) s.position[d].push_back(lattice.points[q][d]);
+            s.density.push_back(density[q]);
         }
-        if (!lattice.points.empty() && inSolids == lattice.points.size())
+        if (m > 0 && inSolids == m)
             throw FatalError(where(layout.path, layout.fluidLine) + "fluid block '" + block.name +
                              "' lies wholly inside the solids");
     }
