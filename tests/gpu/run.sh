@@ -118,13 +118,6 @@ baseTests() {
       tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|position"
   done
 }
-if [ "$mode" = validate ]; then   # a call with about 4 minutes: the GPU tests, the builds at 1M, the tutorials as they are
-  compareBuilds
-  say "the tutorials as they are (with their function objects), float, RK2"
-  fullRuns float
-  exit 0
-fi
-
 if [ "$mode" = tiny ]; then   # for a call with about 2 minutes left after the start
   baseTests
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
@@ -167,6 +160,13 @@ compareBuilds() {
   removeFunctions "$plain/system/controlDict"
   compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
 }
+
+if [ "$mode" = validate ]; then   # a call with about 4 minutes: the GPU tests, the builds at 1M, the tutorials as they are
+  compareBuilds
+  say "the tutorials as they are (with their function objects), float, RK2"
+  fullRuns float
+  exit 0
+fi
 
 if [ "$mode" = compare ]; then   # the target's row and the launch-bound 2D row first
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
