@@ -56,9 +56,10 @@ struct FluidLattice {
     double top = -1e300;   // the highest corner of the points' cells along up: the free surface
 };
 
-// Rows of the lattice (along x) are filled in parallel, each at its place in the order of a serial fill: a count
-// pass, a prefix sum, then the fill at the offsets, so the points (and every run from them) do not depend on the
-// thread count. A 400M-particle case is some 2.5 x 10^5 rows (NOTES: the case set-up at scale).
+// Rows of the lattice (along x) are filled in parallel, each at its place in the order of a serial fill: a pass
+// that asks the shape which points it contains (once each: an STL shape's test is the costly part) and counts them
+// per row, a prefix sum, then the fill at the offsets, so the points (and every run from them) do not depend on
+// the thread count. A 400M-particle case is some 2.5 x 10^5 rows (NOTES: the case set-up at scale).
 FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double, 3>& up) {
     const int dim = shape.dimension();
     const Bounds extent = shape.bounds();
@@ -72,10 +73,15 @@ FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double
         return x;
     };
     auto point = [&](long long i, long long row) { return at(i, row, -1); };
+    std::vector<char> inside(std::size_t(rows) * std::size_t(n[0]));
     std::vector<std::size_t> offset(rows + 1, 0);
 #pragma omp parallel for schedule(dynamic, 64)
     for (long long row = 0; row < rows; ++row)
-        for (long long i = 0; i < n[0]; ++i) offset[row + 1] += shape.contains(point(i, row), 0);
+        for (long long i = 0; i < n[0]; ++i) {
+            const bool in = shape.contains(point(i, row), 0);
+            inside[std::size_t(row) * std::size_t(n[0]) + std::size_t(i)] = in;
+            offset[row + 1] += in;
+        }
     for (long long row = 0; row < rows; ++row) offset[row + 1] += offset[row];
     FluidLattice out;
     out.points.resize(offset[rows]);
@@ -84,9 +90,8 @@ FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double
     for (long long row = 0; row < rows; ++row) {
         std::size_t next = offset[row];
         for (long long i = 0; i < n[0]; ++i) {
-            const Point x = point(i, row);
-            if (!shape.contains(x, 0)) continue;
-            out.points[next++] = x;
+            if (!inside[std::size_t(row) * std::size_t(n[0]) + std::size_t(i)]) continue;
+            out.points[next++] = point(i, row);
             for (int corner = 0; corner < (1 << dim); ++corner) top = std::max(top, heightAlong(up, at(i, row, corner)));
         }
     }

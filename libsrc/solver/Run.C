@@ -184,22 +184,19 @@ int runSolve(const SolveOptions& o) {
     };
     // A serial run writes its time directories beside the loop (core/BackgroundTask.H): the loop downloads the
     // state, hands a copy over and steps on. A decomposed run's ranks meet in written(), so it writes in the loop.
+    auto writeNow = [&](const CaseState& s) {
+        writeParticleTime(root, s, params, partition->showsSolids());
+        partition->written(caseDir);
+    };
     CaseState writing;
     BackgroundTask writer;
     auto writeTime = [&] {
         timed(writeSeconds, [&] {
             partition->owned(*engine, state);
-            if (o.parallel) {
-                writeParticleTime(root, state, params, partition->showsSolids());
-                partition->written(caseDir);
-                return;
-            }
+            if (o.parallel) return writeNow(state);
             writer.wait();
             writing = state;
-            writer.start([&] {
-                writeParticleTime(root, writing, params, partition->showsSolids());
-                partition->written(caseDir);
-            });
+            writer.start([&] { writeNow(writing); });
         });
     };
     timed(functionSeconds, [&] { functions.execute(*engine, startStep, startTime); });
@@ -241,8 +238,7 @@ int runSolve(const SolveOptions& o) {
             engine->restorePreviousStep();
             partition->owned(*engine, state);
             writer.wait();   // the last good state may have the name of the time directory in flight
-            writeParticleTime(root, state, params, partition->showsSolids());
-            partition->written(caseDir);
+            writeNow(state);
             if (localGuard || (collapsed && partition->master()))
                 std::cerr << "\n" << fatalPrefix() << "\nguard failed at step " << state.step + 1 << " (Time = "
                           << timeName(state.time) << " + " << last.deltaT << "): " << diagnosis
