@@ -66,27 +66,46 @@ private:
     std::ofstream& out_;
 };
 
-class Reader {
+// Reads the payload's arrays straight from the file into the state's vectors, hashing as it goes (the mirror of
+// PayloadWriter: no second copy of a payload that is 20 GB at 400M particles). The checksum is compared once the
+// whole payload is in, before the state is handed out.
+class PayloadReader {
 public:
-    Reader(const std::vector<char>& b, const std::string& path) : bytes(b), path(path) {}
+    PayloadReader(std::ifstream& in, const std::string& path, std::uint64_t payloadBytes)
+        : in_(in), path_(path), left_(payloadBytes) {}
     template <class T>
     std::vector<T> get(std::size_t n) {
-        if (offset + n * sizeof(T) > bytes.size()) throw FatalError(where(path, 0) + "particle file is truncated");
         std::vector<T> v(n);
-        if (n) std::memcpy(v.data(), bytes.data() + offset, n * sizeof(T));
-        offset += n * sizeof(T);
+        read(reinterpret_cast<char*>(v.data()), n * sizeof(T));
         return v;
     }
     std::vector<double> getReal(std::size_t n, int precisionBytes) {
-        if (precisionBytes == 4) {
-            const std::vector<float> f = get<float>(n);
-            return std::vector<double>(f.begin(), f.end());
+        if (precisionBytes != 4) return get<double>(n);
+        std::vector<double> v(n);
+        float chunk[4096];
+        for (std::size_t first = 0; first < n; first += 4096) {
+            const std::size_t m = std::min<std::size_t>(4096, n - first);
+            read(reinterpret_cast<char*>(chunk), m * sizeof(float));
+            std::copy(chunk, chunk + m, v.begin() + static_cast<std::ptrdiff_t>(first));
         }
-        return get<double>(n);
+        return v;
     }
-    const std::vector<char>& bytes;
-    const std::string& path;
-    std::size_t offset = 0;
+    std::uint64_t checksum = fnvBasis;
+
+private:
+    void read(char* p, std::size_t n) {
+        if (n > left_) throw FatalError(where(path_, 0) + "particle file is truncated");
+        in_.read(p, static_cast<std::streamsize>(n));
+        const std::uint64_t got = static_cast<std::uint64_t>(in_.gcount());
+        if (got != n) throw FatalError(where(path_, 0) + "particle file is truncated: " + std::to_string(done_ + got) + " of " +
+                                       std::to_string(done_ + left_) + " payload bytes");
+        checksum = fnv1a(checksum, p, n);
+        left_ -= n;
+        done_ += n;
+    }
+    std::ifstream& in_;
+    const std::string& path_;
+    std::uint64_t left_, done_ = 0;
 };
 
 // What writeStateFile puts after the header: fluid positions (double), velocity and density (the run's
@@ -157,20 +176,13 @@ CaseState readStateFile(const std::string& path) {
     const std::uint64_t dim = h.dimension, prec = h.precisionBytes;
     if (h.payloadBytes != payloadSize(dim, prec, h.fluid, h.solid, h.bodies))
         throw FatalError(where(path, 0) + "corrupt particle file header (payload size does not match the counts)");
-    std::vector<char> bytes(h.payloadBytes);
-    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (static_cast<std::uint64_t>(in.gcount()) != h.payloadBytes)
-        throw FatalError(where(path, 0) + "particle file is truncated: " + std::to_string(in.gcount()) + " of " +
-                         std::to_string(h.payloadBytes) + " payload bytes");
-    if (fnv1a(fnvBasis, bytes.data(), bytes.size()) != h.checksum) throw FatalError(where(path, 0) + "particle file is corrupt (checksum mismatch)");
-
     CaseState s;
     s.dimension = h.dimension;
     s.precisionBytes = h.precisionBytes;
     s.time = h.time;
     s.previousDeltaT = h.previousDeltaT;
     s.step = h.step;
-    Reader r(bytes, path);
+    PayloadReader r(in, path, h.payloadBytes);
     for (std::uint64_t d = 0; d < dim; ++d) s.position[d] = r.getReal(h.fluid, 8);
     for (std::uint64_t d = 0; d < dim; ++d) s.velocity[d] = r.getReal(h.fluid, prec);
     s.density = r.getReal(h.fluid, prec);
@@ -180,6 +192,7 @@ CaseState readStateFile(const std::string& path) {
     s.solidBody = r.get<int>(h.solid);
     s.solidId = r.get<int>(h.solid);
     s.bodyHeight = r.get<double>(h.bodies);
+    if (r.checksum != h.checksum) throw FatalError(where(path, 0) + "particle file is corrupt (checksum mismatch)");
     return s;
 }
 

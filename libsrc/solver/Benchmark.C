@@ -128,8 +128,6 @@ int runBenchmark(const BenchmarkOptions& o) {
     std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
               << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
     const char* head = "%-8s %2s %9s %9s %-6s %-5s %-11s %3s %3s %3s %6s %8s %9s %11s %9s %10s %8s\n";
-    std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "wall_s", "ms/step",
-                "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");
     std::ofstream csv;
     if (!o.csv.empty()) {
         const bool fresh = !std::ifstream(o.csv).good();
@@ -168,6 +166,9 @@ int runBenchmark(const BenchmarkOptions& o) {
         const std::size_t interactions = countInteractions(made.state, p);
         std::printf("set-up dp %g: %zu particles made in %.2f s, pairs counted in %.2f s, host memory peak %.2f GiB\n", made.parameters.dp,
                     made.state.fluidCount() + made.state.solidCount(), madeSeconds, since(t0), peakGiB());
+        // The table's header after each spacing's set-up line, so that the rows follow their header.
+        std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "wall_s", "ms/step",
+                    "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");
         const std::vector<std::string> integratorChoices = o.integrators.empty() ? std::vector<std::string>{p.integrator} : o.integrators;
         struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, threads; };
         std::vector<Row> rows;
