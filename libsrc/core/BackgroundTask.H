@@ -4,10 +4,10 @@
 // the state is in flight and time directories are written in order; what a task throws is rethrown in the
 // caller's thread by the next start() or wait(), where the run's error handling sees it.
 #pragma once
-#include <chrono>
 #include <exception>
 #include <functional>
 #include <thread>
+#include "core/Stopwatch.H"
 
 namespace sph {
 
@@ -24,13 +24,13 @@ public:
     void start(std::function<void()> task) {
         wait();
         worker_ = std::thread([this, task = std::move(task)] {
-            const auto t0 = std::chrono::steady_clock::now();
+            const Stopwatch watch;
             try {
                 task();
             } catch (...) {
                 error_ = std::current_exception();
             }
-            seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            seconds_ += watch.seconds();
         });
     }
 

@@ -4,10 +4,10 @@
 #ifdef SPH_HAVE_MPI
 #include <mpi.h>
 #include <algorithm>
-#include <chrono>
 #include <iomanip>
 #include "caseio/StateFile.H"
 #include "parallel/SlabDecomposition.H"
+#include "core/Stopwatch.H"
 #include "vtkio/VtkWriter.H"
 
 namespace sph {
@@ -111,17 +111,17 @@ public:
         appendLocal(local);
         agreeOnSetup([&] { engine.upload(local); });
         engine.setDecomposed([this](double& maxSignal, double& maxAcceleration) {
-            const auto start = std::chrono::steady_clock::now();
+            const Stopwatch watch;
             double m[2] = {maxSignal, maxAcceleration};
             MPI_Allreduce(MPI_IN_PLACE, m, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
             maxSignal = m[0];
             maxAcceleration = m[1];
-            waitSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            waitSeconds_ += watch.seconds();
         });
     }
 
     void exchange(Engine& engine) override {
-        const auto start = std::chrono::steady_clock::now();
+        const Stopwatch watch;
         engine.download(owned_);
         keepFluid(owned_, ownedIndices(owned_));
         migrate();
@@ -129,7 +129,7 @@ public:
         local.dimension = owned_.dimension;
         appendLocal(local);
         engine.replaceFluid(local);
-        exchangeSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        exchangeSeconds_ += watch.seconds();
         ++exchanges_;
     }
 

@@ -1,7 +1,6 @@
 #include "solver/Benchmark.H"
 #include <omp.h>
 #include <sys/resource.h>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include "caseio/CaseSettings.H"
 #include "caseio/TimeDirectories.H"
 #include "core/FatalError.H"
+#include "core/Stopwatch.H"
 #include "grid/CellGrid.H"
 #include "setup/MakeCase.H"
 #include "solver/Engine.H"
@@ -85,8 +85,8 @@ TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp
     // Steps that fail their guards do nothing after the first: time only steps that ran. The last step's guards
     // are read at the end, which also waits for the device.
     auto run = [&](int count, double seconds) {
-        const auto start = std::chrono::steady_clock::now();
-        auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        const Stopwatch watch;
+        auto elapsed = [&] { return watch.seconds(); };
         int taken = 0;
         long evaluations = 0;
         bool failed = false;
@@ -138,19 +138,16 @@ int runBenchmark(const BenchmarkOptions& o) {
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
-    // Seconds since t0, and the process's peak resident memory so far: the set-up's cost at a large count.
-    auto since = [](std::chrono::steady_clock::time_point t0) {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
+    // The process's peak resident memory so far: the set-up's cost at a large count.
     auto peakGiB = [] {
         rusage u{};
         getrusage(RUSAGE_SELF, &u);
         return u.ru_maxrss / 1048576.0;   // kB on Linux
     };
     for (double dp : spacings) {
-        auto t0 = std::chrono::steady_clock::now();
+        const Stopwatch making;
         MadeCase made = makeCase(caseDir, dp);
-        const double madeSeconds = since(t0);
+        const double madeSeconds = making.seconds();
         PhysicsParameters p = made.parameters;
         readSchemes(caseDir, p);
         const std::vector<int> cellChoices = o.cellsPerSupport.empty() ? std::vector<int>{p.cellsPerSupport} : o.cellsPerSupport;
@@ -162,10 +159,10 @@ int runBenchmark(const BenchmarkOptions& o) {
             if (chunk < 0 || chunk > maxNeighbourChunk)
                 throw FatalError("-chunk: expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) +
                                  ", got " + std::to_string(chunk));
-        t0 = std::chrono::steady_clock::now();
+        const Stopwatch counting;
         const std::size_t interactions = countInteractions(made.state, p);
         std::printf("set-up dp %g: %zu particles made in %.2f s, pairs counted in %.2f s, host memory peak %.2f GiB\n", made.parameters.dp,
-                    made.state.fluidCount() + made.state.solidCount(), madeSeconds, since(t0), peakGiB());
+                    made.state.fluidCount() + made.state.solidCount(), madeSeconds, counting.seconds(), peakGiB());
         // The table's header after each spacing's set-up line, so that the rows follow their header.
         std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "wall_s", "ms/step",
                     "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");
@@ -188,9 +185,9 @@ int runBenchmark(const BenchmarkOptions& o) {
             if (row.threads > 0) omp_set_num_threads(row.threads);
             const Backend backend = row.backend == "cuda" ? Backend::cuda : Backend::cpu;
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
-            t0 = std::chrono::steady_clock::now();
+            const Stopwatch uploading;
             engine->upload(made.state);
-            const double uploadSeconds = since(t0);
+            const double uploadSeconds = uploading.seconds();
             const TimedSample sample = timeSteps(*engine, TimeStepControl(), 5, o.steps, 1e30,
                                                  "a benchmark step (" + row.precision + ", " + row.backend + ", " +
                                                      row.integrator + ", dp " + std::to_string(dp) + ")");

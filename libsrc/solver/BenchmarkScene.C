@@ -1,6 +1,5 @@
 // sphBenchmark -scene: time to solution of a fixed scene for each integrator, in one run (issue 20).
 #include <omp.h>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +7,7 @@
 #include <random>
 #include "caseio/CaseSettings.H"
 #include "core/FatalError.H"
+#include "core/Stopwatch.H"
 #include "integrators/Integrators.H"
 #include "setup/MakeCase.H"
 #include "solver/Benchmark.H"
@@ -100,7 +100,7 @@ int runSceneBenchmark(const BenchmarkOptions& o) {
             TimeStepControl control;
             control.maxCFL = scene.maxCFL;
             long steps = 0, evaluations = 0;
-            const auto start = std::chrono::steady_clock::now();
+            const Stopwatch watch;
             while (engine->time() < scene.endTime) {
                 const StepReport r = engine->step(control, scene.endTime);
                 if (r.earlierGuard) throw FatalError(integrator + " failed its guards at t = " + std::to_string(engine->time()));
@@ -108,7 +108,7 @@ int runSceneBenchmark(const BenchmarkOptions& o) {
                 evaluations += r.evaluations;
             }
             if (engine->guard()) throw FatalError(integrator + " failed its guards at the end");
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double wall = watch.seconds();
             std::printf("%-12s %6.3f %6zu %6zu %6ld %9.2f %10.1f %12.5f\n", integrator.c_str(), hOverDp, state.fluidCount(),
                         state.solidCount(), steps, wall, evaluations / wall, scene.endTime / wall);
             std::fflush(stdout);

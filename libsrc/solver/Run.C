@@ -1,7 +1,6 @@
 #include "solver/Run.H"
 #include <unistd.h>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <ctime>
@@ -15,6 +14,7 @@
 #include "caseio/TimeDirectories.H"
 #include "core/BackgroundTask.H"
 #include "core/FatalError.H"
+#include "core/Stopwatch.H"
 #include "core/Text.H"
 #include "functionObjects/FunctionObjectList.H"
 #include "solver/CaseCheck.H"
@@ -147,9 +147,9 @@ int runSolve(const SolveOptions& o) {
     stopSignal = 0;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    const auto wallStart = std::chrono::steady_clock::now();
+    const Stopwatch wallClock;
     const std::clock_t cpuStart = std::clock();
-    auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
+    auto wall = [&] { return wallClock.seconds(); };
     const double startTime = engine->time();
     const std::int64_t startStep = state.step;
     std::int64_t steps = 0, stepsSinceWrite = 0;
@@ -175,13 +175,8 @@ int runSolve(const SolveOptions& o) {
         lastProgressWall = w;
     };
 
+    // Where the wall time went, for the end-of-run summary (Stopwatch::add times each part).
     double firstDeltaT = 0, stepSeconds = 0, writeSeconds = 0, functionSeconds = 0;
-    // Runs f and adds its wall time to `into`: the end-of-run summary says where the time went.
-    auto timed = [](double& into, auto&& f) {
-        const auto t0 = std::chrono::steady_clock::now();
-        f();
-        into += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
     // A serial run writes its time directories beside the loop (core/BackgroundTask.H): the loop downloads the
     // state, hands a copy over and steps on. A decomposed run's ranks meet in written(), so it writes in the loop.
     auto writeNow = [&](const CaseState& s) {
@@ -191,7 +186,7 @@ int runSolve(const SolveOptions& o) {
     CaseState writing;
     BackgroundTask writer;
     auto writeTime = [&] {
-        timed(writeSeconds, [&] {
+        Stopwatch::add(writeSeconds, [&] {
             partition->owned(*engine, state);
             if (o.parallel) return writeNow(state);
             writer.wait();
@@ -199,12 +194,12 @@ int runSolve(const SolveOptions& o) {
             writer.start([&] { writeNow(writing); });
         });
     };
-    timed(functionSeconds, [&] { functions.execute(*engine, startStep, startTime); });
+    Stopwatch::add(functionSeconds, [&] { functions.execute(*engine, startStep, startTime); });
     while (engine->time() < control.endTime) {
         const double wi = control.writeInterval;
         const double k = std::floor(engine->time() / wi * (1 + 1e-12) + 1e-9) + 1;
         const double nextWrite = std::min(k * wi, control.endTime);
-        const auto stepStart = std::chrono::steady_clock::now();
+        const Stopwatch stepWatch;
         const StepReport taken = engine->step(control.timeStep, nextWrite);
         // A step's guards come with the next step's CFL maxima (one wait for the device a step): non-zero,
         // the step before failed and this call did nothing; `last` is still that step's report.
@@ -221,7 +216,7 @@ int runSolve(const SolveOptions& o) {
         // What is written, recorded by a function object or sent to the other ranks, must have passed its guards:
         // wait for them (a function object executes only after a step whose guards are known to have passed).
         if (!guard && (landing || signal || o.parallel || functions.due(startStep + steps))) guard = engine->guard();
-        stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
+        stepSeconds += stepWatch.seconds();
         // Every rank must take the same branch below: the guard, a signal and the master's progress
         // clock are combined over the ranks (dt, and with it `collapsed`, is already the same on all).
         int flags[3] = {guard, signal, partition->master() && wall() - lastProgressWall > 30};
@@ -247,7 +242,7 @@ int runSolve(const SolveOptions& o) {
             return 3;
         }
         partition->exchange(*engine);
-        timed(functionSeconds, [&] { functions.execute(*engine, startStep + steps, engine->time()); });
+        Stopwatch::add(functionSeconds, [&] { functions.execute(*engine, startStep + steps, engine->time()); });
         if (engine->time() == nextWrite || flags[1]) {
             writeTime();
             report(true);
@@ -268,8 +263,8 @@ int runSolve(const SolveOptions& o) {
         }
     }
 
-    timed(functionSeconds, [&] { functions.end(*engine, startStep + steps, engine->time()); });
-    timed(writeSeconds, [&] { writer.wait(); });
+    Stopwatch::add(functionSeconds, [&] { functions.end(*engine, startStep + steps, engine->time()); });
+    Stopwatch::add(writeSeconds, [&] { writer.wait(); });
     const double w = wall();
     const std::string series = partition->written(caseDir);
     log << "End of run: " << steps << " steps to Time = " << timeName(engine->time()) << ", " << total
