@@ -12,18 +12,22 @@
 
 namespace sph {
 
+// What a pair term reads of each particle. Outside FluidPair so that pairs of different schemes (the forces'
+// inviscid pair, solver/BoundaryForces.H) take the same particles.
+template <class Real, int Dim>
+struct PairParticle {
+    Vec<Real, Dim> x, u;
+    Real rho, p, c;
+};
+
 template <class Real, int Dim, class S>
 struct FluidPair {
     using Kernel = typename S::Kernel;
+    using Particle = PairParticle<Real, Dim>;
     typename S::Kernel kernel;
     typename S::Viscosity viscosity;
     typename S::Diffusion diffusion;
     Real mass;
-
-    struct Particle {
-        Vec<Real, Dim> x, u;
-        Real rho, p, c;
-    };
 
     FluidPair() = default;
     explicit FluidPair(const PhysicsParameters& p) : kernel(p.h), viscosity(p), diffusion(p), mass(Real(p.mass)) {}

@@ -3,22 +3,33 @@
 //     F_g = - sum_i m a_i,g,   M_g = sum over the pairs (i, k) of (x_k - C) x (- m a_ik)
 // where a_ik is the acceleration boundary particle k of group g gives fluid particle i in the rates loop
 // (wall.interact, solver/Rates.H: the repulsive force, or the dummy wall's pair terms, pressure and viscosity
-// together) and x_k the boundary particle's position now. One work item sums forceChunk consecutive fluid
-// particles in double and writes its partial sums; the host adds the items' sums (EngineImpl::boundaryForces):
-// the backends' forEach and download only, so both run this one source.
+// together) and x_k the boundary particle's position now. The pressure part is the same sum with the pair's
+// viscosity left out (the scheme's pair with NoViscosity: the artificial viscosity's Pi_ij and a laminar term both
+// go), the viscous part the difference; a scheme without viscosity evaluates once. A dummy wall's backstop and a
+// repulsive wall's push count as pressure. One work item sums forceChunk consecutive fluid particles in double
+// and writes its partial sums; the host adds the items' sums (EngineImpl::boundaryForces): the backends'
+// forEach and download only, so both run this one source.
 #pragma once
+#include <type_traits>
+#include "interactions/Scheme.H"
 #include "solver/Rates.H"
+#include "viscosity/NoViscosity.H"
 
 namespace sph {
 
-constexpr int forceWidth = 6;     // a group's Fx Fy Fz Mx My Mz (2D: Fz, Mx and My stay 0)
+constexpr int forceWidth = 9;     // a group's Fx Fy Fz Mx My Mz and the pressure part's Fx Fy Fz (2D: z, Mx, My 0)
 constexpr int forceChunk = 64;    // fluid particles a work item sums
 
 template <class Real, int Dim, class S>
+using InviscidScheme = Scheme<typename S::Kernel, NoViscosity<Real, Dim>, typename S::Diffusion, typename S::Boundary>;
+
+template <class Real, int Dim, class S>
 struct BoundaryForceSums {
+    static constexpr bool viscous = !std::is_same_v<typename S::Viscosity, NoViscosity<Real, Dim>>;
     FluidView<Real, Dim> f;
     SolidView<Real, Dim> s;
     FluidPair<Real, Dim, S> pair;
+    FluidPair<Real, Dim, InviscidScheme<Real, Dim, S>> inviscidPair;
     typename S::Boundary wall;
     double centre[3];
     double mass;
@@ -31,15 +42,18 @@ struct BoundaryForceSums {
         for (int i = item * forceChunk; i < last; ++i) {
             const auto pi = fluidParticle<Real, Dim, S>(f, i);
             forEachBoundaryNeighbour<true>(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
-                Vec<Real, Dim> a = Vec<Real, Dim>::zero();
+                Vec<Real, Dim> a = Vec<Real, Dim>::zero(), aPressure = a;
                 Real densitySum = Real(0);
                 wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, a);
+                if constexpr (viscous) wall.interact(inviscidPair, pi, xg, ug, s, k, depthEps, densitySum, aPressure);
+                else aPressure = a;
                 double F[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+                double* o = out + g * forceWidth;
                 for (int d = 0; d < Dim; ++d) {
                     F[d] = -mass * double(a[d]);
                     r[d] = double(s.x[d][k]) + double(s.group[g].displacement[d]) - centre[d];
+                    o[6 + d] -= mass * double(aPressure[d]);
                 }
-                double* o = out + g * forceWidth;
                 for (int d = 0; d < 3; ++d) o[d] += F[d];
                 o[3] += r[1] * F[2] - r[2] * F[1];
                 o[4] += r[2] * F[0] - r[0] * F[2];

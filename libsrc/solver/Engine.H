@@ -40,9 +40,10 @@ struct PointSums {
 };
 
 // The force and moment (about a given centre) the fluid exerts on one boundary group: the fixed walls and solids, or
-// one moving body (solver/BoundaryForces.H). 2D: the force's z and the moment's x and y are 0.
+// one moving body (solver/BoundaryForces.H), and the force's pressure part (the viscous part is the rest). 2D: the
+// forces' z and the moment's x and y are 0.
 struct BoundaryForce {
-    std::array<double, 3> force{}, moment{};
+    std::array<double, 3> force{}, moment{}, pressureForce{};
 };
 
 class Engine {

@@ -333,8 +333,8 @@ public:
     // extrapolated from the fluid as it is now, through the binning of its current positions (as sample()). The
     // next step's sort and extrapolation rewrite all of it from the same state, so the run is unchanged.
     // Cost a call: one pass, and with dummy walls one binning of the fluid and the wall extrapolation; then one pass
-    // over the fluid's boundary neighbours; s.groups x 6 doubles per 64 fluid particles come back (about 0.2 B a
-    // particle and group on the device, not in deviceBytes).
+    // over the fluid's boundary neighbours (two with a viscosity: the pressure part apart); s.groups x 9 doubles per
+    // 64 fluid particles come back (about 1.1 B a particle and group on the device, not in deviceBytes).
     std::vector<BoundaryForce> boundaryForces(const std::array<double, 3>& centre) override {
         B::forEach(n_, CurrentEquationOfState<Real, Dim>{view(), eos_});
         const int* order = nullptr;
@@ -345,8 +345,8 @@ public:
         const SolidView<Real, Dim> solids = solidsAt(bodyHeight_, order);
         const int items = (n_ + forceChunk - 1) / forceChunk, width = solids.groups * forceWidth;
         if (forceSums_.size() < std::size_t(items) * width) forceSums_.resize(std::size_t(items) * width);
-        BoundaryForceSums<Real, Dim, S> sums{view(), solids, pair_, wall_, {centre[0], centre[1], centre[2]},
-                                             params_.mass, forceSums_.data()};
+        BoundaryForceSums<Real, Dim, S> sums{view(), solids, pair_, FluidPair<Real, Dim, InviscidScheme<Real, Dim, S>>(params_),
+                                             wall_, {centre[0], centre[1], centre[2]}, params_.mass, forceSums_.data()};
         B::forEach(items, sums);
         std::vector<double> host;
         B::download(forceSums_, host);
@@ -356,6 +356,7 @@ public:
                 for (int d = 0; d < 3; ++d) {
                     result[g].force[d] += host[std::size_t(item) * width + g * forceWidth + d];
                     result[g].moment[d] += host[std::size_t(item) * width + g * forceWidth + 3 + d];
+                    result[g].pressureForce[d] += host[std::size_t(item) * width + g * forceWidth + 6 + d];
                 }
         return result;
     }

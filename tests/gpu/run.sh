@@ -52,9 +52,11 @@ gpuTests() {
   say "GPU tests"
   timeout 240 "$bin/sphGpuTests" 2>&1 | tee -a "$log" | grep -E "^\[|position"
 }
+# appTests [FILTER]: the application tests (or those FILTER names) on the cuda backend.
 appTests() {
-  say "application and bad-input tests on the cuda backend"
-  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter='BadInput.*:Applications.*:Guards.*:FunctionObjects.*:Warnings.*:Probes.*:DummyWall.*:Solids.*' 2>&1 | tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran"
+  say "application and bad-input tests on the cuda backend ${1:-}"
+  SPH_TEST_BACKEND=cuda timeout 180 "$bin/sphUnitTests" --gtest_filter="${1:-BadInput.*:Applications.*:Guards.*:FunctionObjects.*:Warnings.*:Probes.*:DummyWall.*:Solids.*:Forces.*}" 2>&1 |
+    tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran|^\[forces\]"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
 case $mode in accuracy|compare|features|seedCounts|timeToSolution) ;; *) gpuTests ;; esac
@@ -229,6 +231,7 @@ fi
 if [ "$mode" = timeToSolution ]; then
   compareBuilds
   gpuTests
+  appTests 'Forces.*:DummyWall.*'
   say "the tutorials as they are (with their function objects), float"
   fullRuns float
   FULL_INTEGRATOR=verlet fullRuns float

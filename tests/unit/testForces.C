@@ -3,6 +3,7 @@
 // nothing sideways (the tank is symmetric about the block); the walls and the block together carry the fluid's
 // weight. Both boundary kinds; the figures are printed (NOTES).
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include "FunctionObjectSupport.H"
@@ -59,17 +60,23 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         const double fluidWeight = double(sph::readStateFile(dir.path + "/0/" + sph::stateFileName).fluidCount()) * rho0 * dp * dp * g;
         solve(dir.path);
         const Series f = readSeries(seriesPath(dir.path, "f", "0", "forces"));
-        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFx(block)\tFy(block)\tMz(block)");
+        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)"
+                                   "\tFx(block)\tFy(block)\tMz(block)\tFpx(block)\tFpy(block)\tFvx(block)\tFvy(block)");
         ASSERT_GT(f.rows.size(), 10u);
-        // Columns: 2-4 the walls, 5-7 the block.
+        // Columns: 2-8 the walls (F, M, pressure part, viscous part), 9-15 the block.
         const std::vector<double>& start = f.rows.front();
-        const double settledLift = meanFrom(f, 6, settled), settledSide = meanFrom(f, 5, settled), settledMoment = meanFrom(f, 7, settled);
+        const double settledLift = meanFrom(f, 10, settled), settledSide = meanFrom(f, 9, settled), settledMoment = meanFrom(f, 11, settled);
         const double settledTotal = meanFrom(f, 3, settled) + settledLift;
+        const double pressureLift = meanFrom(f, 13, settled), viscousLift = meanFrom(f, 15, settled);
+        double largestViscous = 0;
+        for (const std::vector<double>& row : f.rows)
+            for (const std::size_t col : {7, 8, 14, 15}) largestViscous = std::max(largestViscous, std::abs(row[col]));
         std::printf("[forces] %s: buoyancy rho0 g V = %.4g N/m; block Fy at t = 0: %.4g (%+.2f %%), mean over %g-%g s: %.4g "
-                    "(%+.2f %%), Fx %.3g, Mz %.3g; walls + block Fy %.4g against -M g = %.4g (%+.2f %%)\n",
-                    dummy ? "dummy" : "repulsive", buoyancy, start[6], 100 * (start[6] / buoyancy - 1), settled, endTime, settledLift,
+                    "(%+.2f %%), Fx %.3g, Mz %.3g; walls + block Fy %.4g against -M g = %.4g (%+.2f %%); the lift's pressure "
+                    "part %.4g, viscous part %.3g (largest viscous component of any row %.3g)\n",
+                    dummy ? "dummy" : "repulsive", buoyancy, start[10], 100 * (start[10] / buoyancy - 1), settled, endTime, settledLift,
                     100 * (settledLift / buoyancy - 1), settledSide, settledMoment, settledTotal, -fluidWeight,
-                    100 * (settledTotal / -fluidWeight - 1));
+                    100 * (settledTotal / -fluidWeight - 1), pressureLift, viscousLift, largestViscous);
         // Dummy walls: the fluid at rest carries its weight on the boundaries (its own pair forces cancel exactly),
         // the block feels its buoyancy (measured -0.9 % at t = 0, -0.2 % settled, NOTES), and by symmetry about
         // x = 0.2 no side force and no moment about its centre (to 1 % of the lift, and of the lift times the
@@ -82,15 +89,57 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         EXPECT_NEAR(settledTotal, -fluidWeight, tolerance * fluidWeight);
         EXPECT_NEAR(settledSide, 0, symmetry * buoyancy);
         EXPECT_NEAR(settledMoment, 0, symmetry * buoyancy * 0.04);
+        // The split: a repulsive wall's push has no viscous part at all (RepulsiveWall::interact does not use the
+        // pair), so its viscous columns are 0 in every row. Through dummy walls the still fluid's artificial viscosity
+        // acts only between approaching pairs, a jitter: the buoyancy is the pressure part's (viscous 0.02 % of it,
+        // NOTES).
         if (dummy) {
-            EXPECT_NEAR(start[6], buoyancy, 0.02 * buoyancy);
+            EXPECT_NEAR(start[10], buoyancy, 0.02 * buoyancy);
             EXPECT_NEAR(settledLift, buoyancy, 0.02 * buoyancy);
+            EXPECT_NEAR(pressureLift, buoyancy, 0.02 * buoyancy);
+            EXPECT_LT(std::abs(viscousLift), 0.001 * buoyancy);
+            EXPECT_GT(largestViscous, 0);
         } else {
-            EXPECT_NEAR(start[6], 0, 1e-6 * buoyancy);
+            EXPECT_EQ(largestViscous, 0);
+            EXPECT_NEAR(start[10], 0, 1e-6 * buoyancy);
             EXPECT_GT(settledLift, buoyancy);
             EXPECT_LT(settledLift, 2 * buoyancy);
         }
     }
+}
+
+// The split in a flow: a column 0.2 m square collapsing along the floor of a tank 0.8 m long, dummy walls. The
+// water runs along +x over the floor, so with no slip the floor's viscous term drags the walls along +x; with free
+// slip the wall's velocity is the fluid's mirrored, no tangential shear, and the walls' viscous part along x is what
+// the artificial viscosity's normal approach leaves (the back wall, and the surge's front). Over 0.1-0.3 s the
+// viscous x force with no slip is positive and several times the free-slip one's magnitude; the pressure part
+// holds the column back (negative: the back wall pushed towards -x) with either.
+TEST(Forces, NoSlipFloorDragsAlongTheFlowAndFreeSlipHardly) {
+    double viscousX[2] = {0, 0}, pressureX[2] = {0, 0};
+    for (const int noSlip : {0, 1}) {
+        TempDir dir(noSlip ? "forcesNoSlip" : "forcesFreeSlip");
+        writeTankCase(dir.path, 0.01, 0.8, 0.2, 0.3, 0.3);
+        std::string make = readFile(dir.path + "/system/sphMakeCaseDict");
+        make.replace(make.find("max (0.8 0.2)"), 13, "max (0.2 0.2)");
+        writeFile(dir.path + "/system/sphMakeCaseDict", make);
+        std::string schemes = readFile(dir.path + "/system/sphSchemes");
+        schemes.replace(schemes.find("boundary repulsive;"), 19,
+                        std::string("boundary dummy;\ndummyCoeffs { slip ") + (noSlip ? "noSlip" : "freeSlip") + "; }");
+        writeFile(dir.path + "/system/sphSchemes", schemes);
+        ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+        addFunctions(dir.path, {{"f", "        type forces;\n        executeInterval 1;\n        walls yes;\n"}});
+        solve(dir.path);
+        const Series f = readSeries(seriesPath(dir.path, "f", "0", "forces"));
+        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)");
+        viscousX[noSlip] = meanFrom(f, 7, 0.1);
+        pressureX[noSlip] = meanFrom(f, 5, 0.1);
+    }
+    std::printf("[forces] column collapse, walls' x force over 0.1-0.3 s: free slip pressure %.4g viscous %.4g, no slip "
+                "pressure %.4g viscous %.4g N/m\n", pressureX[0], viscousX[0], pressureX[1], viscousX[1]);
+    EXPECT_GT(viscousX[1], 0);
+    EXPECT_GT(viscousX[1], 3 * std::abs(viscousX[0]));
+    EXPECT_LT(pressureX[0], 0);
+    EXPECT_LT(pressureX[1], 0);
 }
 
 TEST(Forces, UnknownBodyAndNoGroupAreNamedByFileAndLine) {
