@@ -5,6 +5,10 @@
 // neighbour query visits 2 reach + 1 ranges in 2D and (2 reach + 1)^2 in 3D. Half-support cells
 // (reach 2) scan (5/6)^Dim of the volume that support-wide cells do (0.58 in 3D), in more ranges.
 #pragma once
+#include <cmath>
+#include <limits>
+#include <string>
+#include "core/FatalError.H"
 #include "core/Math.H"
 #include "core/Vec.H"
 
@@ -34,6 +38,20 @@ struct CellGrid {
             while (lo[d] + g.n[d] * cellSize < hi[d]) ++g.n[d];
         }
         g.invCellSize = Real(1.0 / cellSize);
+        // A cell index is an int and cellStart has a cell more: past that the counts wrapped round (a dam break of
+        // 412M particles in its 1.3 m^3 domain asked for 3.2e9 half-support cells and then for 2^64 - 4e9 bytes).
+        double cells = 1;
+        std::string shape;
+        for (int d = 0; d < Dim; ++d) {
+            cells *= g.n[d];
+            shape += (d ? " x " : "") + std::to_string(g.n[d]);
+        }
+        if (cells > double(std::numeric_limits<int>::max() - 1))
+            throw FatalError("the neighbour grid over the domain would have " + shape + " = " + std::to_string(std::llround(cells)) +
+                             " cells of " + std::to_string(cellSize) + " m, more than the " +
+                             std::to_string(std::numeric_limits<int>::max() - 1) + " a cell index holds: a smaller domain "
+                             "(sphMakeCaseDict), a larger dp, or `neighbourSearch { cellsPerSupport 1; }` (sphSchemes: cells "
+                             "of the whole support, 8 times fewer in 3D)");
         return g;
     }
 

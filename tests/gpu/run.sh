@@ -256,7 +256,10 @@ if [ "$mode" = scale ]; then
   removeFunctions "$plain/system/controlDict"
   nvidia-smi --query-gpu=memory.used,memory.total --format=csv | tee -a "$log"
   start=$(date +%s)
-  bench "${SCALE_LIMIT:-480}" -case "$plain" -dp "${SCALE_DP:-0.000572}" -backend cuda -precision float -steps 100
+  # Support-wide cells (SCALE_CPS, default 1): half-support ones would be 3.2e9 at 412M particles in this domain,
+  # past what a cell index holds (CellGrid refuses them), and their cellStart alone 31 B a particle.
+  bench "${SCALE_LIMIT:-480}" -case "$plain" -dp "${SCALE_DP:-0.000572}" -backend cuda -precision float -steps 100 \
+    -cellsPerSupport "${SCALE_CPS:-1}"
   echo "scale: rc $? after $(( $(date +%s) - start )) s" | tee -a "$log"
   say "done (scale)"
   exit 0

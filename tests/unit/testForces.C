@@ -90,7 +90,8 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         EXPECT_NEAR(settledSide, 0, symmetry * buoyancy);
         EXPECT_NEAR(settledMoment, 0, symmetry * buoyancy * 0.04);
         // The split: a repulsive wall's push has no viscous part at all (RepulsiveWall::interact does not use the
-        // pair), so its viscous columns are 0 in every row. Through dummy walls the still fluid's artificial viscosity
+        // pair), so its viscous columns are 0 in every row, to the round-off of two evaluations (exactly 0 on the
+        // CPU, 1.4e-12 N/m on the GPU, whose compiler fuses them differently). Through dummy walls the still fluid's artificial viscosity
         // acts only between approaching pairs, a jitter: the buoyancy is the pressure part's (viscous 0.02 % of it,
         // NOTES).
         if (dummy) {
@@ -100,7 +101,7 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
             EXPECT_LT(std::abs(viscousLift), 0.001 * buoyancy);
             EXPECT_GT(largestViscous, 0);
         } else {
-            EXPECT_EQ(largestViscous, 0);
+            EXPECT_LT(largestViscous, 1e-9 * buoyancy);
             EXPECT_NEAR(start[10], 0, 1e-6 * buoyancy);
             EXPECT_GT(settledLift, buoyancy);
             EXPECT_LT(settledLift, 2 * buoyancy);

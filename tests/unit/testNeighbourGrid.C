@@ -134,3 +134,22 @@ TEST(NeighbourGrid, RowsAreContiguousRanges) {
     EXPECT_EQ(ranges, 25);
     EXPECT_EQ(cells, 125);
 }
+
+// A grid whose cell count does not fit a cell index is refused with what to change, not wrapped round into a
+// negative count (the 412M-particle dam break in its 2.1 x 0.6 x 1.05 m domain: 3221322075 half-support cells, whose
+// cellStart asked the H200 for 2^64 - 4294580880 bytes, 2026-12-24); the same
+// domain in support-wide cells (8 times fewer) is made.
+TEST(NeighbourGrid, TooManyCellsIsAClearError) {
+    const double lo[3] = {-0.05, -0.05, -0.05}, hi[3] = {2.05, 0.55, 1.0}, support = 2 * 1.3 * 0.000572;
+    try {
+        CellGrid<float, 3>::forSupport(lo, hi, support, 2);
+        FAIL() << "expected a FatalError";
+    } catch (const FatalError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("2825 x 807 x 1413 = 3221322075"), std::string::npos) << what;
+        EXPECT_NE(what.find("cellsPerSupport 1"), std::string::npos) << what;
+    }
+    const CellGrid<float, 3> wide = CellGrid<float, 3>::forSupport(lo, hi, support, 1);
+    EXPECT_EQ(wide.cellCount(), wide.n[0] * wide.n[1] * wide.n[2]);
+    EXPECT_GT(wide.cellCount(), 400000000);
+}
