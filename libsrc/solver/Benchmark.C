@@ -1,6 +1,7 @@
 #include "solver/Benchmark.H"
 #include <omp.h>
 #include <sys/resource.h>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -43,8 +44,9 @@ std::vector<std::string> parseWords(const std::string& text) {
 
 namespace {
 
+// Every stride-th fluid particle's pairs, times stride (stride 1: all of them).
 template <int Dim>
-std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
+std::size_t countPairs(const CaseState& s, const PhysicsParameters& p, int stride) {
     const double support2 = p.supportRadius() * p.supportRadius();
     const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(p.domainMin, p.domainMax, p.supportRadius(), 1);
     std::size_t total = 0;
@@ -52,6 +54,7 @@ std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
         const std::vector<double>* x = set == 0 ? s.position : s.solidPosition;
         const int n = static_cast<int>(x[0].size());
         std::vector<int> key(n);
+#pragma omp parallel for
         for (int j = 0; j < n; ++j) {
             Vec<double, Dim> v;
             for (int d = 0; d < Dim; ++d) v[d] = x[d][j];
@@ -59,8 +62,8 @@ std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
         }
         HostBackend::Array<int> order, start;
         HostBackend::sortByKey(n, grid.cellCount(), key.data(), order, start);
-#pragma omp parallel for reduction(+ : total)
-        for (int i = 0; i < static_cast<int>(s.fluidCount()); ++i) {
+#pragma omp parallel for reduction(+ : total) schedule(dynamic, 4096)
+        for (int i = 0; i < static_cast<int>(s.fluidCount()); i += stride) {
             Vec<double, Dim> xi;
             for (int d = 0; d < Dim; ++d) xi[d] = s.position[d][i];
             int c[Dim];
@@ -75,7 +78,7 @@ std::size_t countPairs(const CaseState& s, const PhysicsParameters& p) {
             });
         }
     }
-    return total;
+    return total * std::size_t(stride);
 }
 
 } // namespace
@@ -107,8 +110,8 @@ TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp
     return sample;
 }
 
-std::size_t countInteractions(const CaseState& s, const PhysicsParameters& p) {
-    return p.dimension == 2 ? countPairs<2>(s, p) : countPairs<3>(s, p);
+std::size_t countInteractions(const CaseState& s, const PhysicsParameters& p, int stride) {
+    return p.dimension == 2 ? countPairs<2>(s, p, stride) : countPairs<3>(s, p, stride);
 }
 
 int runBenchmark(const BenchmarkOptions& o) {
@@ -159,10 +162,16 @@ int runBenchmark(const BenchmarkOptions& o) {
             if (chunk < 0 || chunk > maxNeighbourChunk)
                 throw FatalError("-chunk: expected 0 (the backend's choice) to " + std::to_string(maxNeighbourChunk) +
                                  ", got " + std::to_string(chunk));
+        // Above pairSampleLimit fluid particles the pairs of every stride-th are counted: counting all of the 412M of
+        // the scale run took 58 s on 16 cores (each candidate a random access), most of a device call's set-up; on a
+        // lattice the sample's mean is the whole's to a per cent (tests/unit/testBenchmarkPairs.C).
         const Stopwatch counting;
-        const std::size_t interactions = countInteractions(made.state, p);
-        std::printf("set-up dp %g: %zu particles made in %.2f s, pairs counted in %.2f s, host memory peak %.2f GiB\n", made.parameters.dp,
-                    made.state.fluidCount() + made.state.solidCount(), madeSeconds, counting.seconds(), peakGiB());
+        const int stride = std::max<int>(1, int(made.state.fluidCount() / pairSampleLimit));
+        const std::size_t interactions = countInteractions(made.state, p, stride);
+        std::printf("set-up dp %g: %zu particles made in %.2f s, pairs counted in %.2f s%s, host memory peak %.2f GiB\n", made.parameters.dp,
+                    made.state.fluidCount() + made.state.solidCount(), madeSeconds, counting.seconds(),
+                    stride > 1 ? (" (1 in " + std::to_string(stride) + " fluid particles', times " + std::to_string(stride) + ")").c_str() : "",
+                    peakGiB());
         // The table's header after each spacing's set-up line, so that the rows follow their header.
         std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "wall_s", "ms/step",
                     "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");

@@ -41,8 +41,10 @@ TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp
                       const std::string& what);
 
 // Pairs within the kernel support seen by the fluid particles in one force evaluation: fluid-fluid
-// (each ordered pair, as the gather loop evaluates them) and fluid-boundary.
-std::size_t countInteractions(const CaseState& state, const PhysicsParameters& p);
+// (each ordered pair, as the gather loop evaluates them) and fluid-boundary; with stride > 1 those of every
+// stride-th fluid particle, times stride (an estimate for very large cases).
+std::size_t countInteractions(const CaseState& state, const PhysicsParameters& p, int stride = 1);
+constexpr std::size_t pairSampleLimit = 4000000;   // fluid particles counted in full
 
 std::vector<double> parseList(const std::string& text);
 std::vector<std::string> parseWords(const std::string& text);
