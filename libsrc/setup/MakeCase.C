@@ -54,6 +54,7 @@ std::array<long long, 3> latticeRows(const Shape& shape, double dp) {
 struct FluidLattice {
     std::vector<Point> points;
     double top = -1e300;   // the highest corner of the points' cells along up: the free surface
+    double bottom = 1e300;  // the lowest: the bed an initial wave's depth is measured from
 };
 
 // Rows of the lattice (along x) are filled in parallel, each at its place in the order of a serial fill: a pass
@@ -85,17 +86,22 @@ FluidLattice fluidLattice(const Shape& shape, double dp, const std::array<double
     for (long long row = 0; row < rows; ++row) offset[row + 1] += offset[row];
     FluidLattice out;
     out.points.resize(offset[rows]);
-    double top = -1e300;
-#pragma omp parallel for schedule(dynamic, 64) reduction(max : top)
+    double top = -1e300, bottom = 1e300;
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : top) reduction(min : bottom)
     for (long long row = 0; row < rows; ++row) {
         std::size_t next = offset[row];
         for (long long i = 0; i < n[0]; ++i) {
             if (!inside[std::size_t(row) * std::size_t(n[0]) + std::size_t(i)]) continue;
             out.points[next++] = point(i, row);
-            for (int corner = 0; corner < (1 << dim); ++corner) top = std::max(top, heightAlong(up, at(i, row, corner)));
+            for (int corner = 0; corner < (1 << dim); ++corner) {
+                const double z = heightAlong(up, at(i, row, corner));
+                top = std::max(top, z);
+                bottom = std::min(bottom, z);
+            }
         }
     }
     out.top = top;
+    out.bottom = bottom;
     return out;
 }
 
@@ -143,8 +149,9 @@ Bounds layeredBounds(const Shape& shape, const WallLayout& layout, Normals norma
 // (a tank's walls with their layers too: `layers`), and its open faces where the role has them.
 CaseLayout::Part readPart(const Dictionary& dict, const std::string& name, const std::string& role, int dim,
                           const Bounds& domain, bool hasOpenFaces, const WallLayout* layers = nullptr,
-                          const std::string& boundary = "") {
-    std::unique_ptr<Shape> shape = readShape(dict, dim, hasOpenFaces ? std::vector<std::string>{"open"} : std::vector<std::string>{});
+                          const std::string& boundary = "", std::vector<std::string> own = {}) {
+    if (hasOpenFaces) own.push_back("open");
+    std::unique_ptr<Shape> shape = readShape(dict, dim, own);
     if (!domain.contains(shape->bounds(), dim, 1e-12))
         dict.fail(extentKey(dict, "max"), role + " '" + name + "' lies (partly) outside the domain");
     if (layers && !domain.contains(layeredBounds(*shape, *layers, Normals::inward), dim, 1e-12))
@@ -153,7 +160,41 @@ CaseLayout::Part readPart(const Dictionary& dict, const std::string& name, const
                                               std::to_string(layers->offset + (layers->layers - 1) * layers->spacing) +
                                               " m beyond it, outside the domain: grow `domain`");
     std::vector<std::string> open = hasOpenFaces ? shape->openFaces(dict) : std::vector<std::string>{};
-    return {name, std::move(shape), std::move(open)};
+    return {name, std::move(shape), std::move(open), std::nullopt};
+}
+
+// The long-wave velocity under a solitary wave of elevation eta(x - c t) on depth d, at x above the bed at `bed`:
+// horizontal u = c eta / (d + eta), uniform over the depth (the flux c eta carries the wave), vertical growing
+// linearly from the bed to the surface's, w = -c d eta' (y - bed) / (d + eta)^2 (continuity with that u).
+std::array<double, 2> waveVelocity(const SolitaryWave& wave, double bed, const Point& x) {
+    const double eta = wave.elevation(x[0]), h = wave.depth + eta, c = wave.speed();
+    const double step = 1e-4 / wave.inverseLength();
+    const double slope = (wave.elevation(x[0] + step) - wave.elevation(x[0] - step)) / (2 * step);
+    return {c * eta / h, -c * wave.depth * slope * (x[1] - bed) / (h * h)};
+}
+
+// A fluid block's `solitaryWave { depth d; amplitude a; crest x0; theory firstOrder|thirdOrder; }`: still water of
+// depth d from the block's bottom, the wave's crest at x0, running towards +x. 2D with gravity along -y; the block
+// must reach the crest (its top at least d + a above its bottom), so that the lattice holds the whole wave.
+SolitaryWave readInitialWave(const Dictionary& block, const std::string& name, const Shape& shape, const PhysicsParameters& p) {
+    const Dictionary& w = block.subDict("solitaryWave");
+    w.checkKeys({"depth", "amplitude", "crest", "theory"});
+    const std::array<double, 3> up = p.up();
+    if (p.dimension != 2 || up[1] < 1 - 1e-12)
+        w.fail("depth", "an initial solitary wave needs a 2D case with gravity along -y (fluid block '" + name + "')");
+    SolitaryWave wave;
+    wave.depth = w.positiveScalar("depth");
+    wave.amplitude = w.positiveScalar("amplitude");
+    wave.crest = w.scalar("crest");
+    wave.gravity = p.gravityMagnitude();
+    wave.theory = w.word("theory", {"firstOrder", "thirdOrder"}, "firstOrder") == "thirdOrder" ? SolitaryWaveTheory::thirdOrder
+                                                                                              : SolitaryWaveTheory::firstOrder;
+    const Bounds b = shape.bounds();
+    if (b.hi[1] - b.lo[1] < wave.depth + wave.amplitude - 1e-12)
+        block.fail(extentKey(block, "max"), "fluid block '" + name + "' is " + std::to_string(b.hi[1] - b.lo[1]) +
+                                               " m high; its solitary wave's crest needs depth + amplitude = " +
+                                               std::to_string(wave.depth + wave.amplitude) + " m");
+    return wave;
 }
 
 } // namespace
@@ -217,7 +258,10 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
     const Dictionary& fluid = dict.subDict("fluid");
     layout.fluidLine = fluid.line();
     for (const std::string& name : fluid.keys()) {
-        layout.fluid.push_back(readPart(fluid.subDict(name), name, "fluid block", dim, domain, false));
+        const Dictionary& block = fluid.subDict(name);
+        CaseLayout::Part part = readPart(block, name, "fluid block", dim, domain, false, nullptr, "", {"solitaryWave"});
+        if (block.found("solitaryWave")) part.wave = readInitialWave(block, name, *part.shape, p);
+        layout.fluid.push_back(std::move(part));
     }
 
     if (dict.found("walls")) {
@@ -282,8 +326,10 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
             bool solid = false;
             for (const CaseLayout::Part& b : layout.solids) solid = solid || b.shape->contains(x, 0.5 * p.dp * (1 - 1e-6));
             inSolids += solid;
-            keep[q] = !covered && !solid;
-            density[q] = eos.density(p.chi + p.rho0 * g * (lattice.top - heightAlong(up, x)));
+            // A wave's block keeps the points below its surface, each hydrostatic from the surface above it.
+            const double top = block.wave ? lattice.bottom + block.wave->depth + block.wave->elevation(x[0]) : lattice.top;
+            keep[q] = !covered && !solid && (!block.wave || heightAlong(up, x) < top);
+            density[q] = eos.density(p.chi + p.rho0 * g * (top - heightAlong(up, x)));
         }
         const std::size_t before = s.fluidCount();
         const std::size_t kept = before + static_cast<std::size_t>(std::count(keep.begin(), keep.end(), char(1)));
@@ -301,13 +347,19 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
             }
             for (int d = 0; d < dim; ++d) s.position[d].push_back(lattice.points[q][d]);
             s.density.push_back(density[q]);
+            if (block.wave) {
+                const std::size_t i = s.position[0].size() - 1;
+                const std::array<double, 2> u = waveVelocity(*block.wave, lattice.bottom, lattice.points[q]);
+                s.velocity[0][i] = u[0];
+                s.velocity[1][i] = u[1];
+            }
         }
         if (m > 0 && inSolids == m)
             throw FatalError(where(layout.path, layout.fluidLine) + "fluid block '" + block.name +
                              "' lies wholly inside the solids");
     }
     // Still-water level and depth for the wall force scaling: the highest fluid top and the fluid's
-    // vertical extent.
+    // vertical extent (a wave's block: its still level, not its crest).
     double lowest = 1e300;
     p.stillWaterLevel = -1e300;
     for (std::size_t i = 0; i < s.fluidCount(); ++i) {
@@ -316,6 +368,8 @@ MadeCase makeCase(const std::string& caseDir, double dpOverride) {
         lowest = std::min(lowest, heightAlong(up, x) - 0.5 * p.dp);
         p.stillWaterLevel = std::max(p.stillWaterLevel, heightAlong(up, x) + 0.5 * p.dp);
     }
+    for (const CaseLayout::Part& block : layout.fluid)
+        if (block.wave) p.stillWaterLevel = std::min(p.stillWaterLevel, lowest + block.wave->depth);
     p.stillWaterDepth = p.stillWaterLevel - lowest;
     if (s.fluidCount() == 0) throw noFluid(layout, " (or covered by a body)");
 

@@ -1,5 +1,5 @@
 // sphMakeCase's work: the initial particles from system/sphMakeCaseDict. Fluid blocks are filled on a
-// lattice at spacing dp with hydrostatic density; walls (a tank), solids (obstacles standing in the fluid) and
+// lattice at spacing dp with hydrostatic density (a block may carry a solitary wave instead of a flat top); walls (a tank), solids (obstacles standing in the fluid) and
 // bodies get the layers of boundary particles the case's boundary kind asks for (system/sphSchemes; one layer on
 // the surface for the repulsive walls, layers into the solid for dummy particles), with normals into the fluid
 // (inward for walls, outward for solids and bodies); fluid within dp/2 of a solid or body is left out, and the generated geometry goes to constant/particleProperties. The dictionary is read and
@@ -9,8 +9,10 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include <optional>
 #include "boundaries/WallLayout.H"
 #include "caseio/CaseState.H"
+#include "post/SolitaryWave.H"
 #include "setup/Shape.H"
 #include "solver/Parameters.H"
 
@@ -24,6 +26,9 @@ struct CaseLayout {
         std::string name;
         std::unique_ptr<Shape> shape;
         std::vector<std::string> open;   // walls and bodies: the faces without particles
+        // A fluid block's initial solitary wave (2D, along x): the block filled to the wave's surface, the
+        // pressure hydrostatic below it and the wave's long-wave velocity (makeCase).
+        std::optional<SolitaryWave> wave;
     };
     PhysicsParameters parameters;
     WallLayout wallLayout;   // the boundary kind's layers (parameters.solidSpacing is their spacing)
