@@ -238,6 +238,7 @@ if [ "$mode" = timeToSolution ]; then
   say "time to solution: the full runs without function objects, float, then double"
   FULL_PLAIN=1 fullRuns float
   FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
+  bench 60 -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200 -integrator verlet
   bench 60 -case "$plain" -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet
   bench 60 -case "$plain" -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet
   FULL_PLAIN=1 FULL_LIMIT=150 fullRuns double
