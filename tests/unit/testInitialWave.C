@@ -79,6 +79,34 @@ TEST(InitialWave, FillsToTheWaveWithItsVolumePressureAndVelocity) {
     EXPECT_NEAR(made.parameters.stillWaterLevel, d, 1e-12);
 }
 
+// Fenton's third-order wave: its elevation (post/SolitaryWave.C, H(x_c) = a exactly) is what the block is filled to,
+// column by column, and its speed what the velocity carries.
+TEST(InitialWave, ThirdOrderFillsToFentonsWave) {
+    TempDir dir("initialWaveThird");
+    writeWaveCase(dir.path, "depth 0.21; amplitude 0.06; crest 1; theory thirdOrder;");
+    const CaseState s = makeCase(dir.path, 0).state;
+    SolitaryWave fenton;
+    fenton.depth = d;
+    fenton.amplitude = a;
+    fenton.crest = crest;
+    fenton.gravity = g;
+    fenton.theory = SolitaryWaveTheory::thirdOrder;
+    std::map<long, double> columnTop;
+    double largestU = 0;
+    for (std::size_t i = 0; i < s.fluidCount(); ++i) {
+        const long col = std::lround(s.position[0][i] / dp - 0.5);
+        columnTop[col] = std::max(columnTop.count(col) ? columnTop[col] : -1.0, s.position[1][i]);
+        largestU = std::max(largestU, s.velocity[0][i]);
+    }
+    for (const auto& [col, top] : columnTop) {
+        const double surface = d + fenton.elevation((col + 0.5) * dp);
+        EXPECT_LT(top, surface);
+        EXPECT_GE(top, surface - dp - 1e-12);
+    }
+    EXPECT_NEAR(largestU, fenton.speed() * a / (d + a), 1e-3 * largestU);
+    EXPECT_LT(fenton.speed(), std::sqrt(g * (d + a)));   // not Eq. 13's speed
+}
+
 TEST(InitialWave, BadInputIsNamedByFileAndLine) {
     TempDir dir("initialWaveBad");
     for (const auto& [wave, top, dim, expected] : std::vector<std::tuple<std::string, std::string, int, std::string>>{
