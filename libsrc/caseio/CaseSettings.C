@@ -168,8 +168,9 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
 void readParticleProperties(const std::string& caseDir, PhysicsParameters& p) {
     const Dictionary dict = Dictionary::readFile(caseDir + "/constant/particleProperties");
     dict.checkKeys({"dimension", "dp", "h", "mass", "domain", "solidSpacing", "boundary", "stillWaterLevel", "stillWaterDepth", "fluidParticles", "solidParticles", "bodies"});
-    p.dimension = static_cast<int>(dict.integer("dimension"));
-    if (p.dimension != 2 && p.dimension != 3) dict.fail("dimension", "expected 2 or 3");
+    const long dimension = dict.integer("dimension");   // checked before it is narrowed
+    if (dimension != 2 && dimension != 3) dict.fail("dimension", "expected 2 or 3, got " + std::to_string(dimension));
+    p.dimension = static_cast<int>(dimension);
     p.dp = dict.positiveScalar("dp");
     p.h = dict.positiveScalar("h");
     p.mass = dict.positiveScalar("mass");

@@ -205,8 +205,9 @@ CaseLayout readCaseLayout(const std::string& caseDir, double dpOverride) {
     const Dictionary dict = Dictionary::readFile(layout.path);
     dict.checkKeys({"dimension", "dp", "hOverDp", "boundarySpacing", "domain", "fluid", "walls", "solids", "bodies"});
     PhysicsParameters& p = layout.parameters;
-    const int dim = static_cast<int>(dict.integer("dimension"));
-    if (dim != 2 && dim != 3) dict.fail("dimension", "expected 2 or 3, got " + std::to_string(dim));
+    const long dimension = dict.integer("dimension");   // checked before it is narrowed: 2^32 + 2 is not 2
+    if (dimension != 2 && dimension != 3) dict.fail("dimension", "expected 2 or 3, got " + std::to_string(dimension));
+    const int dim = static_cast<int>(dimension);
     p.dimension = dim;
     p.dp = dict.positiveScalar("dp");
     if (dpOverride > 0) p.dp = dpOverride;

@@ -221,6 +221,10 @@ TEST(BadInput, NonPositiveSpacingOrSmoothingLength) {
     setEntry(t.c + "/system/sphMakeCaseDict", "dp", "0.02");
     setEntry(t.c + "/system/sphMakeCaseDict", "hOverDp", "0");
     expectRejected(runApp("sphMakeCase", "-case " + t.c), {"sphMakeCaseDict:", "hOverDp", "positive"});
+    setEntry(t.c + "/system/sphMakeCaseDict", "hOverDp", "1.3");
+    // A dimension that an int would read as 2 (2^32 + 2) is refused as what it is.
+    setEntry(t.c + "/system/sphMakeCaseDict", "dimension", "4294967298");
+    expectRejected(runApp("sphMakeCase", "-case " + t.c), {"sphMakeCaseDict:", "dimension", "got 4294967298"});
     EXPECT_EQ(resultsDigest(t.c), before);
 }
 
