@@ -4,8 +4,8 @@
 // group: the engine does not tell them apart); at least one of the two. CofR: the fixed point the moments are
 // taken about ((x y) or (x y z); default the origin; it does not follow a moving body). One file,
 // postProcessing/<name>/<startTime>/forces.dat: time, step, then per group the total force Fx Fy [Fz] (N; in 2D N
-// per metre of depth), its moment Mz in 2D, Mx My Mz in 3D (N m), and the force's pressure part Fpx Fpy [Fpz] and
-// viscous part Fvx Fvy [Fvz] (OpenFOAM's total, pressure and viscous). The engine sums the rates loop's boundary
+// per metre of depth), its moment Mz in 2D, Mx My Mz in 3D (N m), the force's pressure part Fpx Fpy [Fpz] and
+// viscous part Fvx Fvy [Fvz], then the moment's, Mp and Mv (OpenFOAM's total, pressure and viscous). The engine sums the rates loop's boundary
 // terms where the particles are (Engine::boundaryForces, solver/BoundaryForces.H).
 #include <algorithm>
 #include <array>
@@ -48,6 +48,8 @@ public:
             for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) columns.push_back(std::string("M") + "xyz"[d] + "(" + label + ")");
             for (const char* part : {"Fp", "Fv"})
                 for (int d = 0; d < dim_; ++d) columns.push_back(part + std::string(1, "xyz"[d]) + "(" + label + ")");
+            for (const char* part : {"Mp", "Mv"})
+                for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) columns.push_back(part + std::string(1, "xyz"[d]) + "(" + label + ")");
         }
         series_ = std::make_unique<SeriesFile>(start, name,
                                                "forces " + name + ": the fluid's force (N" + (dim_ == 2 ? "/m" : "") +
@@ -64,6 +66,8 @@ public:
             for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) values.push_back(all[g].moment[d]);
             for (int d = 0; d < dim_; ++d) values.push_back(all[g].pressureForce[d]);
             for (int d = 0; d < dim_; ++d) values.push_back(all[g].force[d] - all[g].pressureForce[d]);
+            for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) values.push_back(all[g].pressureMoment[d]);
+            for (int d = dim_ == 2 ? 2 : 0; d < 3; ++d) values.push_back(all[g].moment[d] - all[g].pressureMoment[d]);
         }
         series_->write(time, step, values);
     }

@@ -17,8 +17,16 @@
 
 namespace sph {
 
-constexpr int forceWidth = 9;     // a group's Fx Fy Fz Mx My Mz and the pressure part's Fx Fy Fz (2D: z, Mx, My 0)
+constexpr int forceWidth = 12;    // a group's Fx Fy Fz Mx My Mz, then the pressure part's (2D: z, Mx, My stay 0)
 constexpr int forceChunk = 64;    // fluid particles a work item sums
+
+// o[0..2] += F, o[3..5] += r x F.
+SPH_HD SPH_INLINE void addForceAndMoment(double* o, const double* F, const double* r) {
+    for (int d = 0; d < 3; ++d) o[d] += F[d];
+    o[3] += r[1] * F[2] - r[2] * F[1];
+    o[4] += r[2] * F[0] - r[0] * F[2];
+    o[5] += r[0] * F[1] - r[1] * F[0];
+}
 
 template <class Real, int Dim, class S>
 using InviscidScheme = Scheme<typename S::Kernel, NoViscosity<Real, Dim>, typename S::Diffusion, typename S::Boundary>;
@@ -47,17 +55,14 @@ struct BoundaryForceSums {
                 wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, a);
                 if constexpr (viscous) wall.interact(inviscidPair, pi, xg, ug, s, k, depthEps, densitySum, aPressure);
                 else aPressure = a;
-                double F[3] = {0, 0, 0}, r[3] = {0, 0, 0};
-                double* o = out + g * forceWidth;
+                double F[3] = {0, 0, 0}, Fp[3] = {0, 0, 0}, r[3] = {0, 0, 0};
                 for (int d = 0; d < Dim; ++d) {
                     F[d] = -mass * double(a[d]);
+                    Fp[d] = -mass * double(aPressure[d]);
                     r[d] = double(s.x[d][k]) + double(s.group[g].displacement[d]) - centre[d];
-                    o[6 + d] -= mass * double(aPressure[d]);
                 }
-                for (int d = 0; d < 3; ++d) o[d] += F[d];
-                o[3] += r[1] * F[2] - r[2] * F[1];
-                o[4] += r[2] * F[0] - r[0] * F[2];
-                o[5] += r[0] * F[1] - r[1] * F[0];
+                addForceAndMoment(out + g * forceWidth, F, r);
+                addForceAndMoment(out + g * forceWidth + 6, Fp, r);
             });
         }
     }

@@ -40,10 +40,10 @@ struct PointSums {
 };
 
 // The force and moment (about a given centre) the fluid exerts on one boundary group: the fixed walls and solids, or
-// one moving body (solver/BoundaryForces.H), and the force's pressure part (the viscous part is the rest). 2D: the
-// forces' z and the moment's x and y are 0.
+// one moving body (solver/BoundaryForces.H), and their pressure parts (the viscous parts are the rest). 2D: the
+// forces' z and the moments' x and y are 0.
 struct BoundaryForce {
-    std::array<double, 3> force{}, moment{}, pressureForce{};
+    std::array<double, 3> force{}, moment{}, pressureForce{}, pressureMoment{};
 };
 
 class Engine {

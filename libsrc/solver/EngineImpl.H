@@ -333,8 +333,8 @@ public:
     // extrapolated from the fluid as it is now, through the binning of its current positions (as sample()). The
     // next step's sort and extrapolation rewrite all of it from the same state, so the run is unchanged.
     // Cost a call: one pass, and with dummy walls one binning of the fluid and the wall extrapolation; then one pass
-    // over the fluid's boundary neighbours (two with a viscosity: the pressure part apart); s.groups x 9 doubles per
-    // 64 fluid particles come back (about 1.1 B a particle and group on the device, not in deviceBytes).
+    // over the fluid's boundary neighbours (two with a viscosity: the pressure part apart); s.groups x 12 doubles per
+    // 64 fluid particles come back (1.5 B a particle and group on the device, not in deviceBytes).
     std::vector<BoundaryForce> boundaryForces(const std::array<double, 3>& centre) override {
         B::forEach(n_, CurrentEquationOfState<Real, Dim>{view(), eos_});
         const int* order = nullptr;
@@ -357,6 +357,7 @@ public:
                     result[g].force[d] += host[std::size_t(item) * width + g * forceWidth + d];
                     result[g].moment[d] += host[std::size_t(item) * width + g * forceWidth + 3 + d];
                     result[g].pressureForce[d] += host[std::size_t(item) * width + g * forceWidth + 6 + d];
+                    result[g].pressureMoment[d] += host[std::size_t(item) * width + g * forceWidth + 9 + d];
                 }
         return result;
     }

@@ -61,20 +61,23 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         solve(dir.path);
         const Series f = readSeries(seriesPath(dir.path, "f", "0", "forces"));
         ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)"
-                                   "\tFx(block)\tFy(block)\tMz(block)\tFpx(block)\tFpy(block)\tFvx(block)\tFvy(block)");
+                                   "\tMpz(walls)\tMvz(walls)\tFx(block)\tFy(block)\tMz(block)\tFpx(block)\tFpy(block)\tFvx(block)"
+                                   "\tFvy(block)\tMpz(block)\tMvz(block)");
         ASSERT_GT(f.rows.size(), 10u);
-        // Columns: 2-8 the walls (F, M, pressure part, viscous part), 9-15 the block.
+        // Columns: 2-10 the walls (F, M, the force's pressure and viscous parts, the moment's), 11-19 the block.
         const std::vector<double>& start = f.rows.front();
-        const double settledLift = meanFrom(f, 10, settled), settledSide = meanFrom(f, 9, settled), settledMoment = meanFrom(f, 11, settled);
+        const double settledLift = meanFrom(f, 12, settled), settledSide = meanFrom(f, 11, settled), settledMoment = meanFrom(f, 13, settled);
         const double settledTotal = meanFrom(f, 3, settled) + settledLift;
-        const double pressureLift = meanFrom(f, 13, settled), viscousLift = meanFrom(f, 15, settled);
-        double largestViscous = 0;
-        for (const std::vector<double>& row : f.rows)
-            for (const std::size_t col : {7, 8, 14, 15}) largestViscous = std::max(largestViscous, std::abs(row[col]));
+        const double pressureLift = meanFrom(f, 15, settled), viscousLift = meanFrom(f, 17, settled);
+        double largestViscous = 0, largestViscousMoment = 0;
+        for (const std::vector<double>& row : f.rows) {
+            for (const std::size_t col : {7, 8, 16, 17}) largestViscous = std::max(largestViscous, std::abs(row[col]));
+            for (const std::size_t col : {10, 19}) largestViscousMoment = std::max(largestViscousMoment, std::abs(row[col]));
+        }
         std::printf("[forces] %s: buoyancy rho0 g V = %.4g N/m; block Fy at t = 0: %.4g (%+.2f %%), mean over %g-%g s: %.4g "
                     "(%+.2f %%), Fx %.3g, Mz %.3g; walls + block Fy %.4g against -M g = %.4g (%+.2f %%); the lift's pressure "
                     "part %.4g, viscous part %.3g (largest viscous component of any row %.3g)\n",
-                    dummy ? "dummy" : "repulsive", buoyancy, start[10], 100 * (start[10] / buoyancy - 1), settled, endTime, settledLift,
+                    dummy ? "dummy" : "repulsive", buoyancy, start[12], 100 * (start[12] / buoyancy - 1), settled, endTime, settledLift,
                     100 * (settledLift / buoyancy - 1), settledSide, settledMoment, settledTotal, -fluidWeight,
                     100 * (settledTotal / -fluidWeight - 1), pressureLift, viscousLift, largestViscous);
         // Dummy walls: the fluid at rest carries its weight on the boundaries (its own pair forces cancel exactly),
@@ -95,14 +98,15 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         // acts only between approaching pairs, a jitter: the buoyancy is the pressure part's (viscous 0.02 % of it,
         // NOTES).
         if (dummy) {
-            EXPECT_NEAR(start[10], buoyancy, 0.02 * buoyancy);
+            EXPECT_NEAR(start[12], buoyancy, 0.02 * buoyancy);
             EXPECT_NEAR(settledLift, buoyancy, 0.02 * buoyancy);
             EXPECT_NEAR(pressureLift, buoyancy, 0.02 * buoyancy);
             EXPECT_LT(std::abs(viscousLift), 0.001 * buoyancy);
             EXPECT_GT(largestViscous, 0);
         } else {
             EXPECT_LT(largestViscous, 1e-9 * buoyancy);
-            EXPECT_NEAR(start[10], 0, 1e-6 * buoyancy);
+            EXPECT_LT(largestViscousMoment, 1e-9 * buoyancy);
+            EXPECT_NEAR(start[12], 0, 1e-6 * buoyancy);
             EXPECT_GT(settledLift, buoyancy);
             EXPECT_LT(settledLift, 2 * buoyancy);
         }
@@ -131,7 +135,8 @@ TEST(Forces, NoSlipFloorDragsAlongTheFlowAndFreeSlipHardly) {
         addFunctions(dir.path, {{"f", "        type forces;\n        executeInterval 1;\n        walls yes;\n"}});
         solve(dir.path);
         const Series f = readSeries(seriesPath(dir.path, "f", "0", "forces"));
-        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)");
+        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)"
+                                   "\tMpz(walls)\tMvz(walls)");
         viscousX[noSlip] = meanFrom(f, 7, 0.1);
         pressureX[noSlip] = meanFrom(f, 5, 0.1);
     }
