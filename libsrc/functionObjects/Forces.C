@@ -5,8 +5,8 @@
 // taken about ((x y) or (x y z); default the origin; it does not follow a moving body). One file,
 // postProcessing/<name>/<startTime>/forces.dat: time, step, then per group the total force Fx Fy [Fz] (N; in 2D N
 // per metre of depth), its moment Mz in 2D, Mx My Mz in 3D (N m), the force's pressure part Fpx Fpy [Fpz] and
-// viscous part Fvx Fvy [Fvz], then the moment's, Mp and Mv (OpenFOAM's total, pressure and viscous). The engine sums the rates loop's boundary
-// terms where the particles are (Engine::boundaryForces, solver/BoundaryForces.H).
+// viscous part Fvx Fvy [Fvz], then the moment's, Mp and Mv (OpenFOAM's total, pressure and viscous). The engine
+// sums the rates loop's boundary terms where the particles are (Engine::boundaryForces, solver/BoundaryForces.H).
 #include <algorithm>
 #include <array>
 #include <memory>
@@ -54,7 +54,7 @@ public:
         series_ = std::make_unique<SeriesFile>(start, name,
                                                "forces " + name + ": the fluid's force (N" + (dim_ == 2 ? "/m" : "") +
                                                    ") and moment about CofR " + pointText(centre_, dim_) + " (N m" +
-                                                   (dim_ == 2 ? "/m" : "") + ") on each group, then the force's pressure and viscous parts",
+                                                   (dim_ == 2 ? "/m" : "") + ") on each group, then their pressure and viscous parts",
                                                columns, "forces");
     }
 

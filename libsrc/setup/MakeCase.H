@@ -1,6 +1,6 @@
 // sphMakeCase's work: the initial particles from system/sphMakeCaseDict. Fluid blocks are filled on a
-// lattice at spacing dp with hydrostatic density (a block may carry a solitary wave instead of a flat top); walls (a tank), solids (obstacles standing in the fluid) and
-// bodies get the layers of boundary particles the case's boundary kind asks for (system/sphSchemes; one layer on
+// lattice at spacing dp with hydrostatic density (a block may carry a solitary wave instead of a flat top);
+// walls (a tank), solids (obstacles standing in the fluid) and bodies get the layers of boundary particles the case's boundary kind asks for (system/sphSchemes; one layer on
 // the surface for the repulsive walls, layers into the solid for dummy particles), with normals into the fluid
 // (inward for walls, outward for solids and bodies); fluid within dp/2 of a solid or body is left out, and the generated geometry goes to constant/particleProperties. The dictionary is read and
 // checked once (readCaseLayout); filling it (makeCase) and counting it without filling (estimateCase,

@@ -352,13 +352,15 @@ public:
         B::download(forceSums_, host);
         std::vector<BoundaryForce> result(solids.groups);
         for (int item = 0; item < items; ++item)
-            for (int g = 0; g < solids.groups; ++g)
+            for (int g = 0; g < solids.groups; ++g) {
+                const double* o = host.data() + std::size_t(item) * width + g * forceWidth;
                 for (int d = 0; d < 3; ++d) {
-                    result[g].force[d] += host[std::size_t(item) * width + g * forceWidth + d];
-                    result[g].moment[d] += host[std::size_t(item) * width + g * forceWidth + 3 + d];
-                    result[g].pressureForce[d] += host[std::size_t(item) * width + g * forceWidth + 6 + d];
-                    result[g].pressureMoment[d] += host[std::size_t(item) * width + g * forceWidth + 9 + d];
+                    result[g].force[d] += o[d];
+                    result[g].moment[d] += o[3 + d];
+                    result[g].pressureForce[d] += o[6 + d];
+                    result[g].pressureMoment[d] += o[9 + d];
                 }
+            }
         return result;
     }
 
