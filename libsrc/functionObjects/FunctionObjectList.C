@@ -1,5 +1,6 @@
 #include "functionObjects/FunctionObjectList.H"
 #include <algorithm>
+#include <iomanip>
 #include "dictionary/Dictionary.H"
 
 namespace sph {
@@ -40,8 +41,9 @@ bool FunctionObjectList::due(std::int64_t step) const {
 }
 
 void FunctionObjectList::run(Scheduled& s, Engine& engine, std::int64_t step, double time) {
-    s.object->execute(engine, step, time);
+    Stopwatch::add(s.seconds, [&] { s.object->execute(engine, step, time); });
     s.lastStep = step;
+    ++s.executions;
 }
 
 void FunctionObjectList::execute(Engine& engine, std::int64_t step, double time) {
@@ -52,6 +54,16 @@ void FunctionObjectList::execute(Engine& engine, std::int64_t step, double time)
 void FunctionObjectList::end(Engine& engine, std::int64_t step, double time) {
     for (Scheduled& s : objects_)
         if (s.lastStep != step) run(s, engine, step, time);
+}
+
+void FunctionObjectList::summarise(std::ostream& log) const {
+    if (objects_.empty()) return;
+    log << "Function objects:";
+    for (const Scheduled& s : objects_)
+        log << " " << s.object->name() << " " << std::fixed << std::setprecision(2) << s.seconds << " s in " << s.executions
+            << " executions (" << std::setprecision(3) << 1e3 * s.seconds / double(std::max(1L, s.executions)) << " ms each)"
+            << std::defaultfloat << std::setprecision(6);
+    log << "\n";
 }
 
 void FunctionObjectList::describe(std::ostream& log) const {

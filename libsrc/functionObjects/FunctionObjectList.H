@@ -9,6 +9,7 @@
 #include <ostream>
 #include <string>
 #include <vector>
+#include "core/Stopwatch.H"
 #include "functionObjects/FunctionObject.H"
 
 namespace sph {
@@ -37,6 +38,8 @@ public:
     void end(Engine& engine, std::int64_t step, double time);
     // A line for the start banner (none without function objects).
     void describe(std::ostream& log) const;
+    // A line for the end-of-run summary: each object's wall time in its executions (none without function objects).
+    void summarise(std::ostream& log) const;
 
 private:
     struct Scheduled {
@@ -44,6 +47,8 @@ private:
         std::string type;
         long executeInterval = 1;
         std::int64_t lastStep = -1;   // the step it last recorded
+        long executions = 0;
+        double seconds = 0;           // wall time in execute
     };
     static bool due(const Scheduled& s, std::int64_t step) { return step % s.executeInterval == 0 && s.lastStep != step; }
     static void run(Scheduled& s, Engine& engine, std::int64_t step, double time);

@@ -85,6 +85,28 @@ struct CellGrid {
         return linear(c);
     }
 
+    // The rows of cells a neighbour query visits: 2 reach + 1 in 2D, (2 reach + 1)^2 in 3D.
+    SPH_HD SPH_INLINE int rowCount() const { return Dim == 2 ? 2 * reach + 1 : (2 * reach + 1) * (2 * reach + 1); }
+
+    // The sorted range [begin, end) of row q (0 .. rowCount() - 1, forNeighbourRanges' order: y fastest) of the
+    // cells around cell coordinates c; empty where the row lies outside the grid. For work that spreads one query
+    // over several threads, a row each (solver/Sampling.H).
+    SPH_HD SPH_INLINE void rowRange(const int* c, const int* cellStart, int q, int& begin, int& end) const {
+        begin = end = 0;
+        const int xLo = c[0] - reach < 0 ? 0 : c[0] - reach;
+        const int xHi = c[0] + reach >= n[0] ? n[0] - 1 : c[0] + reach;
+        int row[Dim];
+        row[0] = xLo;
+        row[1] = c[1] - reach + q % (2 * reach + 1);
+        if (Dim == 3) row[Dim - 1] = c[Dim - 1] - reach + q / (2 * reach + 1);
+        for (int d = 1; d < Dim; ++d)
+            if (row[d] < 0 || row[d] >= n[d]) return;
+        if (xLo > xHi) return;
+        const int first = linear(row);
+        begin = cellStart[first];
+        end = cellStart[first + (xHi - xLo) + 1];
+    }
+
     // Calls visit(begin, end) for each contiguous sorted range of the cells around cell coordinates c
     // (which may lie outside the grid: rows and columns outside are skipped).
     template <class Visit>

@@ -6,19 +6,22 @@
 // together) and x_k the boundary particle's position now. The pressure part is the same sum with the pair's
 // viscosity left out (the scheme's pair with NoViscosity: the artificial viscosity's Pi_ij and a laminar term both
 // go), the viscous part the difference; a scheme without viscosity evaluates once. A dummy wall's backstop and a
-// repulsive wall's push count as pressure. One work item sums forceChunk consecutive fluid particles in double
-// and writes its partial sums; the host adds the items' sums (EngineImpl::boundaryForces): the backends'
-// forEach and download only, so both run this one source.
+// repulsive wall's push count as pressure. A work item is one fluid particle, its sums in double; SumRows
+// (solver/PartialSums.H) adds forceChunk consecutive particles' sums in order, and the host adds those
+// (EngineImpl::boundaryForces): the backends' forEach and download only, so both run this one source. (An item
+// of 64 particles, as before 2026-12-24, ran 64 particles' boundary loops one after another in a GPU thread.)
 #pragma once
 #include <type_traits>
 #include "interactions/Scheme.H"
+#include "solver/PartialSums.H"
 #include "solver/Rates.H"
 #include "viscosity/NoViscosity.H"
 
 namespace sph {
 
 constexpr int forceWidth = 12;    // a group's Fx Fy Fz Mx My Mz, then the pressure part's (2D: z, Mx, My stay 0)
-constexpr int forceChunk = 64;    // fluid particles a work item sums
+constexpr int forceChunk = 64;    // fluid particles whose sums the device adds before the host adds the rest
+constexpr int forceBatch = forceChunk * 4096;   // fluid particles a launch takes: bounds the per-particle sums' memory
 
 // o[0..2] += F, o[3..5] += r x F.
 SPH_HD SPH_INLINE void addForceAndMoment(double* o, const double* F, const double* r) {
@@ -41,30 +44,28 @@ struct BoundaryForceSums {
     typename S::Boundary wall;
     double centre[3];
     double mass;
+    int first;      // the fluid particle of item 0
     double* sums;   // s.groups * forceWidth numbers an item
 
     SPH_HD void operator()(int item) const {
         double* out = sums + item * s.groups * forceWidth;
         for (int w = 0; w < s.groups * forceWidth; ++w) out[w] = 0;
-        const int last = (item + 1) * forceChunk < f.n ? (item + 1) * forceChunk : f.n;
-        for (int i = item * forceChunk; i < last; ++i) {
-            const auto pi = fluidParticle<Real, Dim, S>(f, i);
-            forEachBoundaryNeighbour<true>(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
-                Vec<Real, Dim> a = Vec<Real, Dim>::zero(), aPressure = a;
-                Real densitySum = Real(0);
-                wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, a);
-                if constexpr (viscous) wall.interact(inviscidPair, pi, xg, ug, s, k, depthEps, densitySum, aPressure);
-                else aPressure = a;
-                double F[3] = {0, 0, 0}, Fp[3] = {0, 0, 0}, r[3] = {0, 0, 0};
-                for (int d = 0; d < Dim; ++d) {
-                    F[d] = -mass * double(a[d]);
-                    Fp[d] = -mass * double(aPressure[d]);
-                    r[d] = double(s.x[d][k]) + double(s.group[g].displacement[d]) - centre[d];
-                }
-                addForceAndMoment(out + g * forceWidth, F, r);
-                addForceAndMoment(out + g * forceWidth + 6, Fp, r);
-            });
-        }
+        const auto pi = fluidParticle<Real, Dim, S>(f, first + item);
+        forEachBoundaryNeighbour<true>(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
+            Vec<Real, Dim> a = Vec<Real, Dim>::zero(), aPressure = a;
+            Real densitySum = Real(0);
+            wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, a);
+            if constexpr (viscous) wall.interact(inviscidPair, pi, xg, ug, s, k, depthEps, densitySum, aPressure);
+            else aPressure = a;
+            double F[3] = {0, 0, 0}, Fp[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+            for (int d = 0; d < Dim; ++d) {
+                F[d] = -mass * double(a[d]);
+                Fp[d] = -mass * double(aPressure[d]);
+                r[d] = double(s.x[d][k]) + double(s.group[g].displacement[d]) - centre[d];
+            }
+            addForceAndMoment(out + g * forceWidth, F, r);
+            addForceAndMoment(out + g * forceWidth + 6, Fp, r);
+        });
     }
 };
 

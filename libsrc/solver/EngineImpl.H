@@ -287,7 +287,8 @@ public:
     // current positions into cell_, order_, cellStart_ and the sort's scratch, which nothing reads between steps
     // and the next sort rewrites from the same positions. Either way a run that samples is bit for bit the run that
     // does not (test), and the sums are the same to rounding (the order they are added in differs; test). The
-    // points' two small arrays grow to the largest call and are not counted in deviceBytes (a few kB); the points
+    // points' small arrays grow to the largest call and are not counted in deviceBytes (a few kB, the rows' sums up
+    // to a few MB); the points
     // are uploaded only when they differ from the last call's.
     std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
         std::vector<PointSums> result(points.size());
@@ -309,12 +310,15 @@ public:
             B::upload(samplePoints_, xs);
             uploadedPoints_ = xs;
         }
-        if (sampleSums_.size() < points.size() * width) sampleSums_.resize(points.size() * width);
+        // A point's rows first (sampleRows_), then the rows of each point in order (sampleSums_).
+        const int count = static_cast<int>(points.size()), rows = grid.rowCount();
+        if (sampleRows_.size() < std::size_t(count) * rows * width) sampleRows_.resize(std::size_t(count) * rows * width);
+        if (sampleSums_.size() < std::size_t(count) * width) sampleSums_.resize(std::size_t(count) * width);
         const Real support = Real(params_.supportRadius());
-        B::forEach(static_cast<int>(points.size()),
-                   SamplePoint<Real, Dim, typename S::Kernel>{view(), grid, cellStart_.data(), order, samplePoints_.data(),
-                                                               sampleSums_.data(), pair_.kernel, support * support, Real(params_.mass),
-                                                               Tait<double>(params_.rho0, params_.P0, params_.gamma, params_.chi)});
+        B::forEach(count * rows, SamplePointRow<Real, Dim, typename S::Kernel>{
+                                     view(), grid, cellStart_.data(), order, samplePoints_.data(), sampleRows_.data(), pair_.kernel,
+                                     support * support, Real(params_.mass), Tait<double>(params_.rho0, params_.P0, params_.gamma, params_.chi)});
+        B::forEach(count, SumRows{sampleRows_.data(), sampleSums_.data(), width, rows, count * rows});
         std::vector<double> sums;
         B::download(sampleSums_, sums);
         for (std::size_t k = 0; k < points.size(); ++k) {
@@ -333,8 +337,9 @@ public:
     // extrapolated from the fluid as it is now, through the binning of its current positions (as sample()). The
     // next step's sort and extrapolation rewrite all of it from the same state, so the run is unchanged.
     // Cost a call: one pass, and with dummy walls one binning of the fluid and the wall extrapolation; then one pass
-    // over the fluid's boundary neighbours (two with a viscosity: the pressure part apart); s.groups x 12 doubles per
-    // 64 fluid particles come back (1.5 B a particle and group on the device, not in deviceBytes).
+    // over the fluid's boundary neighbours (two with a viscosity: the pressure part apart), a thread a particle, its
+    // sums added 64 particles at a time on the device; s.groups x 12 doubles per 64 fluid particles come back. Not in
+    // deviceBytes: 1.5 B a particle and group, and 96 B a particle and group for at most forceBatch particles.
     std::vector<BoundaryForce> boundaryForces(const std::array<double, 3>& centre) override {
         B::forEach(n_, CurrentEquationOfState<Real, Dim>{view(), eos_});
         const int* order = nullptr;
@@ -345,9 +350,16 @@ public:
         const SolidView<Real, Dim> solids = solidsAt(bodyHeight_, order);
         const int items = (n_ + forceChunk - 1) / forceChunk, width = solids.groups * forceWidth;
         if (forceSums_.size() < std::size_t(items) * width) forceSums_.resize(std::size_t(items) * width);
+        const int batch = std::min(n_, forceBatch);
+        if (forceRows_.size() < std::size_t(batch) * width) forceRows_.resize(std::size_t(batch) * width);
         BoundaryForceSums<Real, Dim, S> sums{view(), solids, pair_, FluidPair<Real, Dim, InviscidScheme<Real, Dim, S>>(params_),
-                                             wall_, {centre[0], centre[1], centre[2]}, params_.mass, forceSums_.data()};
-        B::forEach(items, sums);
+                                             wall_, {centre[0], centre[1], centre[2]}, params_.mass, 0, forceRows_.data()};
+        for (; sums.first < n_; sums.first += batch) {
+            const int count = std::min(batch, n_ - sums.first);
+            B::forEach(count, sums);
+            B::forEach((count + forceChunk - 1) / forceChunk,
+                       SumRows{forceRows_.data(), forceSums_.data() + std::size_t(sums.first / forceChunk) * width, width, forceChunk, count});
+        }
         std::vector<double> host;
         B::download(forceSums_, host);
         std::vector<BoundaryForce> result(solids.groups);
@@ -380,7 +392,7 @@ private:
     double stepDisplacement_ = 0;
     std::vector<Real> uploadedPoints_;   // what samplePoints_ holds
     Array<Real> samplePoints_;
-    Array<double> sampleSums_, forceSums_;
+    Array<double> sampleRows_, sampleSums_, forceRows_, forceSums_;
 
 public:
     // ---- end of sampling and boundary forces -------------------------------------------------------------------

@@ -274,6 +274,7 @@ int runSolve(const SolveOptions& o) {
         << std::fixed << std::setprecision(2) << "Wall time in steps " << stepSeconds << " s, writing " << writeSeconds
         << " s (and " << writer.seconds() << " s beside the steps), function objects " << functionSeconds << " s, other " << w - stepSeconds - writeSeconds - functionSeconds
         << " s\n" << std::defaultfloat << std::setprecision(6);
+    functions.summarise(log);
     partition->summary(log, stepSeconds);
     log << "Results: " << series << "\n\nEnd\n" << std::endl;
     return 0;

@@ -1,16 +1,20 @@
-// Kernel sums at a few points: what the probes and wave gauges (functionObjects/) interpolate from. One thread a
-// point loops over the fluid particles within the support of it through the cell grid, as the rates loop does
-// (solver/Rates.H), and sums
+// Kernel sums at a few points: what the probes and wave gauges (functionObjects/) interpolate from. The fluid
+// particles within the support of a point are found through the cell grid, as the rates loop finds them
+// (solver/Rates.H), and summed:
 //     sum_j W_j V_j   with V_j = m / rho_j   (the fluid fraction: about 1 inside the fluid, 1/2 at its surface,
 //                                             0 beyond a support from it)
 // and the same weights times p_j (from rho_j by the equation of state, in double, as the written fields are),
 // rho_j and u_j. The sums are in double whatever the run's precision (a few hundred points: the cost is nil).
 // The grid's cells bin the particles by their current positions, or by where they were at the step's sort with the
 // grid's reach widened by as many cells as they can have moved since (EngineImpl::sample).
+// A work item sums one row of cells around one point (CellGrid::rowRange), and SumRows (solver/PartialSums.H) adds
+// a point's rows in order: a thread a point would loop over all its candidates (about 750 for a 3D probe) at the
+// latency of its loads, and a run sampling four probes every step would wait for that loop every step.
 #pragma once
 #include "eos/Tait.H"
 #include "grid/CellGrid.H"
 #include "solver/FluidView.H"
+#include "solver/PartialSums.H"
 
 namespace sph {
 
@@ -18,21 +22,23 @@ namespace sph {
 template <int Dim>
 constexpr int sampleWidth = 3 + Dim;
 
+// Work item k * grid.rowCount() + q: row q of the cells around point k.
 template <class Real, int Dim, class Kernel>
-struct SamplePoint {
+struct SamplePointRow {
     FluidView<Real, Dim> f;
     CellGrid<Real, Dim> grid;
     const int* cellStart;   // of a binning that holds every particle within `grid.reach` cells of its own
     const int* order;       // sorted position -> particle; null: the fluid is stored in cell order
     const Real* points;     // Dim numbers a point
-    double* sums;           // sampleWidth<Dim> numbers a point
+    double* sums;           // sampleWidth<Dim> numbers a work item
     Kernel kernel;
     Real support2;
     Real mass;
     Tait<double> eos;
 
-    SPH_HD void operator()(int k) const {
-        double* out = sums + k * sampleWidth<Dim>;
+    SPH_HD void operator()(int item) const {
+        const int k = item / grid.rowCount();
+        double* out = sums + item * sampleWidth<Dim>;
         for (int w = 0; w < sampleWidth<Dim>; ++w) out[w] = 0;
         Vec<Real, Dim> x;
         for (int d = 0; d < Dim; ++d) {
@@ -42,24 +48,23 @@ struct SamplePoint {
             const Real cell = (x[d] - grid.origin[d]) * grid.invCellSize;
             if (!(cell > Real(-grid.reach - 1) && cell < Real(grid.n[d] + grid.reach + 1))) return;
         }
-        int c[Dim];
+        int c[Dim], begin, end;
         grid.coords(x, c);
-        grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
-            for (int s = begin; s < end; ++s) {
-                const int j = order ? order[s] : s;
-                const Packed4<Real> xRho = f.xRho[j];
-                const Vec<Real, Dim> r = x - vectorPart<Real, Dim>(xRho);
-                const Real r2 = dot(r, r);
-                if (!(r2 < support2)) continue;
-                const double rho = double(xRho.v[3]);
-                const double wv = double(kernel.value(msqrt(r2))) * double(mass) / rho;
-                out[0] += wv;
-                out[1] += wv * eos.pressure(rho);
-                out[2] += wv * rho;
-                const Packed4<Real> uP = f.uP[j];
-                for (int d = 0; d < Dim; ++d) out[3 + d] += wv * double(uP.v[d]);
-            }
-        });
+        grid.rowRange(c, cellStart, item - k * grid.rowCount(), begin, end);
+        for (int s = begin; s < end; ++s) {
+            const int j = order ? order[s] : s;
+            const Packed4<Real> xRho = f.xRho[j];
+            const Vec<Real, Dim> r = x - vectorPart<Real, Dim>(xRho);
+            const Real r2 = dot(r, r);
+            if (!(r2 < support2)) continue;
+            const double rho = double(xRho.v[3]);
+            const double wv = double(kernel.value(msqrt(r2))) * double(mass) / rho;
+            out[0] += wv;
+            out[1] += wv * eos.pressure(rho);
+            out[2] += wv * rho;
+            const Packed4<Real> uP = f.uP[j];
+            for (int d = 0; d < Dim; ++d) out[3 + d] += wv * double(uP.v[d]);
+        }
     }
 };
 

@@ -135,6 +135,35 @@ TEST(NeighbourGrid, RowsAreContiguousRanges) {
     EXPECT_EQ(cells, 125);
 }
 
+// The rows one at a time (CellGrid::rowRange, which the probes' work items take) are forNeighbourRanges' ranges in
+// its order, with empty rows where it skips one: at a corner, on a face, inside, and outside the grid; 2D and 3D.
+template <int Dim>
+void checkRowsOneAtATime(int reach) {
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, 0.7, 0.5};
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(lo, hi, 0.2, reach);
+    std::vector<int> start(grid.cellCount() + 1);
+    for (std::size_t k = 0; k < start.size(); ++k) start[k] = static_cast<int>(3 * k + k % 2);   // uneven cells
+    const int points[4][3] = {{0, 0, 0}, {grid.n[0] - 1, 2, grid.n[Dim - 1] - 1}, {3, 3, 2}, {-1, grid.n[1] + 1, 1}};
+    for (const auto& c : points) {
+        std::vector<std::pair<int, int>> visited, rows;
+        grid.forNeighbourRanges(c, start.data(), [&](int begin, int end) { visited.emplace_back(begin, end); });
+        for (int q = 0; q < grid.rowCount(); ++q) {
+            int begin = -1, end = -1;
+            grid.rowRange(c, start.data(), q, begin, end);
+            if (end > begin) rows.emplace_back(begin, end);
+            else EXPECT_EQ(begin, end);
+        }
+        EXPECT_EQ(rows, visited) << "cell (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
+    }
+    EXPECT_EQ(grid.rowCount(), Dim == 2 ? 2 * reach + 1 : (2 * reach + 1) * (2 * reach + 1));
+}
+TEST(NeighbourGrid, RowsOneAtATimeAreTheQuerysRanges) {
+    checkRowsOneAtATime<2>(1);
+    checkRowsOneAtATime<2>(2);
+    checkRowsOneAtATime<3>(1);
+    checkRowsOneAtATime<3>(3);
+}
+
 // A grid whose cell count does not fit a cell index is refused with what to change, not wrapped round into a
 // negative count (the 412M-particle dam break in its 2.1 x 0.6 x 1.05 m domain: 3221322075 half-support cells, whose
 // cellStart asked the H200 for 2^64 - 4294580880 bytes, 2026-12-24); the same
