@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|check|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -17,6 +17,7 @@
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
+#   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float RK2 runs (about 2 min);
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
@@ -162,6 +163,13 @@ compareBuilds() {
   removeFunctions "$plain/system/controlDict"
   compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
 }
+
+if [ "$mode" = check ]; then   # the GPU tests (above), the sampling and forces tests on the device, the tutorials as they are
+  appTests 'Forces.*:Probes.*:FunctionObjects.*:DummyWall.*'
+  say "the tutorials as they are (with their function objects), float, RK2"
+  fullRuns float
+  exit 0
+fi
 
 if [ "$mode" = validate ]; then   # a call with about 4 minutes: the GPU tests, the builds at 1M, the tutorials as they are
   compareBuilds
