@@ -10,6 +10,7 @@
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -22,6 +23,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <numeric>
 #include <set>
 
 namespace sph {
@@ -69,12 +72,13 @@ void checkSize(const std::string& path, const char* what, std::size_t actual, st
                          " values, expected " + std::to_string(expected));
 }
 
+// The arrays wrap the snapshot's own values (save = 1: VTK neither copies nor frees them; the snapshot outlives
+// the write): a copy of every array was most of sphMakeCase's memory peak at 16.6M particles (NOTES).
 Ptr<vtkDoubleArray> doubleArray(const char* name, int components, const std::vector<double>& values) {
     auto array = Ptr<vtkDoubleArray>::New();
     array->SetName(name);
     array->SetNumberOfComponents(components);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    array->SetArray(const_cast<double*>(values.data()), static_cast<vtkIdType>(values.size()), 1);
     return array;
 }
 
@@ -82,8 +86,7 @@ Ptr<vtkDoubleArray> doubleArray(const char* name, int components, const std::vec
 Ptr<vtkIntArray> intArray(const char* name, const std::vector<int>& values) {
     auto array = Ptr<vtkIntArray>::New();
     array->SetName(name);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    array->SetArray(const_cast<int*>(values.data()), static_cast<vtkIdType>(values.size()), 1);
     return array;
 }
 
@@ -144,10 +147,20 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s) {
     auto points = Ptr<vtkPoints>::New();
     points->SetData(doubleArray("Points", 3, s.position));
 
-    // Without cells ParaView's surface/points representations draw nothing for a polydata.
+    // Without cells ParaView's surface/points representations draw nothing for a polydata. One vertex a
+    // particle, in 32-bit offsets and connectivity where the count allows (half the bytes of VTK's default 64).
     auto verts = Ptr<vtkCellArray>::New();
-    verts->AllocateExact(static_cast<vtkIdType>(n), static_cast<vtkIdType>(n));
-    for (vtkIdType i = 0; i < static_cast<vtkIdType>(n); ++i) verts->InsertNextCell(1, &i);
+    if (n < std::size_t(std::numeric_limits<int>::max())) {
+        auto offsets = Ptr<vtkTypeInt32Array>::New(), connectivity = Ptr<vtkTypeInt32Array>::New();
+        offsets->SetNumberOfValues(static_cast<vtkIdType>(n + 1));
+        connectivity->SetNumberOfValues(static_cast<vtkIdType>(n));
+        std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, 0);
+        std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, 0);
+        verts->SetData(offsets, connectivity);
+    } else {
+        verts->AllocateExact(static_cast<vtkIdType>(n), static_cast<vtkIdType>(n));
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(n); ++i) verts->InsertNextCell(1, &i);
+    }
 
     auto poly = Ptr<vtkPolyData>::New();
     poly->SetPoints(points);
@@ -162,7 +175,8 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s) {
 
     // "TimeValue" is the field-data name VTK/ParaView use for a dataset's time, so a single .vtp
     // opened without its .pvd still shows the right time.
-    poly->GetFieldData()->AddArray(doubleArray("TimeValue", 1, {s.time}));
+    const std::vector<double> time{s.time};
+    poly->GetFieldData()->AddArray(doubleArray("TimeValue", 1, time));
 
     const std::string tmp = path + ".tmp";
     auto writer = Ptr<vtkXMLPolyDataWriter>::New();

@@ -69,8 +69,12 @@ TEST(InitialWave, FillsToTheWaveWithItsVolumePressureAndVelocity) {
         largestU = std::max(largestU, s.velocity[0][i]);
         if (std::abs(x - crest) < dp) crestU = s.velocity[0][i];
         // Rising ahead of the crest, falling behind it, zero on the bed.
-        if (x > crest + 0.1 && x < crest + 1) EXPECT_GT(s.velocity[1][i], 0) << x;
-        if (x < crest - 0.1 && x > crest - 1) EXPECT_LT(s.velocity[1][i], 0) << x;
+        if (x > crest + 0.1 && x < crest + 1) {
+            EXPECT_GT(s.velocity[1][i], 0) << x;
+        }
+        if (x < crest - 0.1 && x > crest - 1) {
+            EXPECT_LT(s.velocity[1][i], 0) << x;
+        }
     }
     EXPECT_NEAR(largestU, c * a / (d + a), 1e-3 * largestU);
     EXPECT_NEAR(crestU, largestU, 1e-3 * largestU);
