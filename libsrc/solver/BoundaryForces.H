@@ -48,8 +48,8 @@ struct BoundaryForceSums {
     double* sums;   // s.groups * forceWidth numbers an item
 
     SPH_HD void operator()(int item) const {
-        double* out = sums + item * s.groups * forceWidth;
-        for (int w = 0; w < s.groups * forceWidth; ++w) out[w] = 0;
+        // Summed in the thread's own memory, stored once (solver/PartialSums.H says why).
+        double out[maxSolidGroups * forceWidth] = {};
         const auto pi = fluidParticle<Real, Dim, S>(f, first + item);
         forEachBoundaryNeighbour<true>(s, wall, pi.x, pi.u, [&](int g, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
             Vec<Real, Dim> a = Vec<Real, Dim>::zero(), aPressure = a;
@@ -66,6 +66,7 @@ struct BoundaryForceSums {
             addForceAndMoment(out + g * forceWidth, F, r);
             addForceAndMoment(out + g * forceWidth + 6, Fp, r);
         });
+        for (int w = 0; w < s.groups * forceWidth; ++w) sums[item * s.groups * forceWidth + w] = out[w];
     }
 };
 

@@ -15,12 +15,15 @@ struct SumRows {
     int rowsPerSum;
     int inRows;
 
+    // A column at a time into a register: adding into out itself made every addition wait for a load and a store
+    // of device memory (0.8 ms a forces call on an H100, 2026-12-24), where the column's loads can all be in flight.
     SPH_HD void operator()(int r) const {
-        double* o = out + r * width;
-        for (int w = 0; w < width; ++w) o[w] = 0;
-        const int last = (r + 1) * rowsPerSum < inRows ? (r + 1) * rowsPerSum : inRows;
-        for (int row = r * rowsPerSum; row < last; ++row)
-            for (int w = 0; w < width; ++w) o[w] += in[row * width + w];
+        const int first = r * rowsPerSum, last = first + rowsPerSum < inRows ? first + rowsPerSum : inRows;
+        for (int w = 0; w < width; ++w) {
+            double sum = 0;
+            for (int row = first; row < last; ++row) sum += in[row * width + w];
+            out[r * width + w] = sum;
+        }
     }
 };
 

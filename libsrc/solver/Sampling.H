@@ -38,8 +38,8 @@ struct SamplePointRow {
 
     SPH_HD void operator()(int item) const {
         const int k = item / grid.rowCount();
-        double* out = sums + item * sampleWidth<Dim>;
-        for (int w = 0; w < sampleWidth<Dim>; ++w) out[w] = 0;
+        double out[sampleWidth<Dim>] = {};   // in registers, stored once (solver/PartialSums.H says why)
+        store(item, out);
         Vec<Real, Dim> x;
         for (int d = 0; d < Dim; ++d) {
             x[d] = points[k * Dim + d];
@@ -65,6 +65,11 @@ struct SamplePointRow {
             const Packed4<Real> uP = f.uP[j];
             for (int d = 0; d < Dim; ++d) out[3 + d] += wv * double(uP.v[d]);
         }
+        store(item, out);
+    }
+
+    SPH_HD SPH_INLINE void store(int item, const double* out) const {
+        for (int w = 0; w < sampleWidth<Dim>; ++w) sums[item * sampleWidth<Dim> + w] = out[w];
     }
 };
 
