@@ -92,7 +92,6 @@ struct CudaBackend {
     static constexpr const char* name = "cuda";
     static constexpr int blockSize = 256;
     static constexpr bool cutRows = false;      // rows of cells cut to the support sphere (NOTES)
-    static constexpr bool neighbourList = false;   // rates from a neighbour list: not timed on a GPU yet (NOTES)
     static constexpr int neighbourChunk = 32;   // rates loop: test 32 candidates, then run their pairs (NOTES: 6 % faster than 16 on an H100)
 
     template <class T>

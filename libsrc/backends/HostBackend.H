@@ -11,7 +11,6 @@ struct HostBackend {
     static constexpr const char* name = "cpu";
     static constexpr int neighbourChunk = 1;   // rates loop: the plain loop is fastest on a CPU (NOTES)
     static constexpr bool cutRows = false;     // full rows: cutting them costs a CPU more than it saves (NOTES)
-    static constexpr bool neighbourList = false;   // the plain loop has no idle lanes to save (NOTES)
 
     template <class T>
     class Array {

@@ -152,7 +152,7 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     p.integrator = readSelection<Integrators>(dict, "integrator", "", p, p.integratorCoeffs);
     if (dict.found("neighbourSearch")) {
         const Dictionary& search = dict.subDict("neighbourSearch");
-        search.checkKeys({"cellsPerSupport", "chunk", "rows", "list", "listCapacity"});
+        search.checkKeys({"cellsPerSupport", "chunk", "rows"});
         const long cells = search.integer("cellsPerSupport", p.cellsPerSupport);
         if (cells != 1 && cells != 2) search.fail("cellsPerSupport", "expected 1 or 2, got " + std::to_string(cells));
         p.cellsPerSupport = static_cast<int>(cells);
@@ -162,11 +162,6 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
                                      std::to_string(chunk));
         p.neighbourChunk = static_cast<int>(chunk);
         if (search.found("rows")) p.cutRows = cutRowsFromWord(search.word("rows", {rowsWords[0], rowsWords[1]}));
-        if (search.found("list")) p.neighbourList = search.boolean("list", false) ? 1 : 0;
-        const long capacity = search.integer("listCapacity", p.neighbourListCapacity);
-        if (capacity < 0 || capacity > 100000)
-            search.fail("listCapacity", "expected 0 (the engine's estimate) to 100000 entries a particle, got " + std::to_string(capacity));
-        p.neighbourListCapacity = static_cast<int>(capacity);
     }
 }
 

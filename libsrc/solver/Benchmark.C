@@ -90,7 +90,7 @@ TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp
     auto run = [&](int count, double seconds) {
         const Stopwatch watch;
         auto elapsed = [&] { return watch.seconds(); };
-        int taken = 0, reused = 0;
+        int taken = 0;
         long evaluations = 0;
         bool failed = false;
         while (taken < count && !failed && (taken == 0 || elapsed() < seconds)) {
@@ -98,15 +98,14 @@ TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp
             failed = report.earlierGuard != 0;
             taken += !failed;
             evaluations += failed ? 0 : report.evaluations;
-            reused += !failed && report.neighbourListReused;
         }
         if (failed || engine.guard()) throw FatalError(what + " failed its guards (solver/Guards.H)");
-        return std::make_tuple(taken, evaluations, elapsed(), reused);
+        return std::make_tuple(taken, evaluations, elapsed());
     };
     if (warmUp > 0) run(warmUp, 1e30);
     TimedSample sample;
     const double startTime = engine.time();
-    std::tie(sample.steps, sample.evaluations, sample.seconds, sample.listReuses) = run(steps, maxSeconds);
+    std::tie(sample.steps, sample.evaluations, sample.seconds) = run(steps, maxSeconds);
     sample.simulated = engine.time() - startTime;
     return sample;
 }
@@ -131,14 +130,14 @@ int runBenchmark(const BenchmarkOptions& o) {
     const std::string device = cudaDeviceCount() > 0 ? cudaDeviceName() : "none";
     std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
               << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
-    const char* head = "%-8s %2s %9s %9s %-6s %-5s %-11s %3s %3s %3s %6s %4s %8s %9s %11s %9s %10s %8s\n";
+    const char* head = "%-8s %2s %9s %9s %-6s %-5s %-11s %3s %3s %3s %6s %8s %9s %11s %9s %10s %8s\n";
     std::ofstream csv;
     if (!o.csv.empty()) {
         const bool fresh = !std::ifstream(o.csv).good();
         csv.open(o.csv, std::ios::app);
         if (!csv) throw FatalError("cannot write " + o.csv);
         if (fresh)
-            csv << "case,dimension,dp,fluid,total,precision,backend,integrator,threads,cells_per_support,chunk,rows,list,steps,wall_s,ms_per_step,particle_steps_per_s,"
+            csv << "case,dimension,dp,fluid,total,precision,backend,integrator,threads,cells_per_support,chunk,rows,steps,wall_s,ms_per_step,particle_steps_per_s,"
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
@@ -157,7 +156,6 @@ int runBenchmark(const BenchmarkOptions& o) {
         const std::vector<int> cellChoices = o.cellsPerSupport.empty() ? std::vector<int>{p.cellsPerSupport} : o.cellsPerSupport;
         const std::vector<int> chunkChoices = o.chunks.empty() ? std::vector<int>{p.neighbourChunk} : o.chunks;
         const std::vector<int> rowChoices = o.cutRows.empty() ? std::vector<int>{p.cutRows} : o.cutRows;
-        const std::vector<int> listChoices = o.lists.empty() ? std::vector<int>{p.neighbourList} : o.lists;
         for (int cells : cellChoices)
             if (cells != 1 && cells != 2) throw FatalError("-cellsPerSupport: expected 1 or 2, got " + std::to_string(cells));
         for (int chunk : chunkChoices)
@@ -175,10 +173,10 @@ int runBenchmark(const BenchmarkOptions& o) {
                     stride > 1 ? (" (1 in " + std::to_string(stride) + " fluid particles', times " + std::to_string(stride) + ")").c_str() : "",
                     peakGiB());
         // The table's header after each spacing's set-up line, so that the rows follow their header.
-        std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "list", "wall_s", "ms/step",
+        std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "wall_s", "ms/step",
                     "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");
         const std::vector<std::string> integratorChoices = o.integrators.empty() ? std::vector<std::string>{p.integrator} : o.integrators;
-        struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, list, threads; };
+        struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, threads; };
         std::vector<Row> rows;
         for (const std::string& backendName : backends)
             for (const std::string& precision : o.precisions)
@@ -186,15 +184,13 @@ int runBenchmark(const BenchmarkOptions& o) {
                     for (int cells : cellChoices)
                         for (int chunk : chunkChoices)
                             for (int cut : rowChoices)
-                                for (int list : listChoices)
-                                    for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
-                                        rows.push_back({backendName, precision, integrator, cells, chunk, cut, list, t});
+                                for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
+                                    rows.push_back({backendName, precision, integrator, cells, chunk, cut, t});
         for (const Row& row : rows) {
             p.integrator = row.integrator;
             p.cellsPerSupport = row.cells;
             p.neighbourChunk = row.chunk;
             p.cutRows = row.cutRows;
-            p.neighbourList = row.list;
             if (row.threads > 0) omp_set_num_threads(row.threads);
             const Backend backend = row.backend == "cuda" ? Backend::cuda : Backend::cpu;
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
@@ -210,18 +206,15 @@ int runBenchmark(const BenchmarkOptions& o) {
             const double pairsPerSecond = double(interactions) * sample.evaluations / wall;   // per evaluation made
             const double bytes = double(engine->deviceBytes()) / total;
             const char* rowsName = row.cutRows < 0 ? "-" : rowsWords[row.cutRows];
-            const char* listName = row.list < 0 ? "-" : row.list ? "yes" : "no";
-            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %-11.11s %3d %3d %3d %6s %4s %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %-11.11s %3d %3d %3d %6s %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
                         p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.integrator.c_str(), row.threads, row.cells,
-                        row.chunk, rowsName, listName, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
-            if (sample.listReuses > 0)
-                std::printf("  (the midpoint rates reused the step's neighbour list in %d of %d steps)\n", sample.listReuses, sample.steps);
+                        row.chunk, rowsName, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
             if (uploadSeconds > 0.5)   // a large case: what its loading cost
                 std::printf("  (loaded in %.2f s, host memory peak %.2f GiB)\n", uploadSeconds, peakGiB());
             std::fflush(stdout);
             if (csv)
                 csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << row.precision << ","
-                    << row.backend << "," << row.integrator << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << listName << "," << o.steps << ","
+                    << row.backend << "," << row.integrator << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << o.steps << ","
                     << wall << "," << msStep << "," << pps << "," << msStep / (total / 1e6) << "," << interactions << ","
                     << pairsPerSecond << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
         }

@@ -17,7 +17,6 @@ struct BenchmarkOptions {
     std::vector<int> cellsPerSupport;       // empty: the case's sphSchemes
     std::vector<int> chunks;                // rates-loop candidate chunk; empty: the case's sphSchemes
     std::vector<int> cutRows;               // 0 full rows, 1 rows cut to the support sphere; empty: sphSchemes
-    std::vector<int> lists;                 // 0 cell loop, 1 neighbour list; empty: sphSchemes
     std::vector<std::string> integrators;   // empty: the case's sphSchemes (a scene: rungeKutta2 and verlet)
     std::string scene;                      // non-empty: runSceneBenchmark's scene instead of the case
     int steps = 200;
@@ -37,7 +36,6 @@ struct TimedSample {
     long evaluations = 0;   // the rate evaluations the timed steps made (one or two a step: the integrator's)
     double seconds = 0;     // wall time of the timed steps
     double simulated = 0;   // the simulated time they advanced
-    int listReuses = 0;     // steps whose midpoint rates reused the step's neighbour list (StepReport)
 };
 TimedSample timeSteps(Engine& engine, const TimeStepControl& control, int warmUp, int steps, double maxSeconds,
                       const std::string& what);

@@ -20,9 +20,6 @@ struct StepReport {
     // state is in place for the diagnosis and restorePreviousStep.
     int earlierGuard = 0;
     int evaluations = 0;   // rate evaluations this step made (its integrator's: integrators/Integrators.H)
-    // With a neighbour list and two evaluations: the midpoint's rates took the list the step's first rates built
-    // (its skin held every particle's move), not a list of their own.
-    bool neighbourListReused = false;
 };
 
 // The ranges of the fluid's fields now, reduced where the particles are (a few words come back): for the run

@@ -4,9 +4,7 @@
 // instantiation (solver/HostEngines.C, g++) and the CUDA one (solver/CudaEngines.cu, nvcc), so both
 // backends run exactly these lines. The host touches particle data only in upload() and download().
 #pragma once
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -37,7 +35,6 @@ public:
             throw FatalError("unknown integrator '" + p.integrator + "'; expected " + choices<Integrators>());
         for (int d = 0; d < Dim; ++d) gravity_[d] = Real(p.gravity[d]);
         grid_ = CellGrid<Real, Dim>::forSupport(p.domainMin, p.domainMax, p.supportRadius(), p.cellsPerSupport);
-        list_.capacity = listOn(p) ? listCapacity(p) : 0;
     }
 
     void upload(const CaseState& s) override {
@@ -127,13 +124,6 @@ private:
         c_.resize(FluidView<Real, Dim>::soundSpeedInRecord ? 0 : n_);
         B::upload(id_, s.fluidId);
         for (Array<int>* a : {&idSpare_, &cell_, &behindWall_}) a->resize(n_);
-        // The list only grows (a decomposed run replaces its fluid every step, each time a few particles more or less).
-        if (list_.capacity > 0 && listIndex_.size() < std::size_t(list_.capacity) * n_) {
-            listIndex_.resize(std::size_t(list_.capacity) * n_);
-            listCount_.resize(n_);
-        }
-        listSkin_ = listSkinMax * params_.h;
-        speedKnown_ = false;
         for (typename B::Sequence& sequence : sortSequence_) sequence.reset();   // new arrays, or a new count
         words_.resize(wordCount);
         B::zero(words_, 0, wordCount);
@@ -185,13 +175,9 @@ public:
         binning_ = Binning::none;
         sortFluid(earlierGuard);
         const SolidView<Real, Dim> solids = solidsAt(bodyHeight_);
-        // The first rates build the neighbour list, for a two-stage integrator with a skin its midpoint may reuse.
-        const double support = params_.supportRadius(), skin = traits_.evaluations == 2 ? listSkin_ : 0;
-        launchRates(solids, earlierGuard, NeighbourListView<Real>::build, support + skin);
+        launchRates(solids, earlierGuard);
         Real words[wordCount];
         B::read(words_, words);
-        const bool speedKnown = speedKnown_;
-        speedKnown_ = false;   // until this step's corrector has reduced the speeds after it
         report.earlierGuard = static_cast<int>(words[guardWord(parity ^ 1)]);
         if (report.earlierGuard) {
             --sorts_;
@@ -228,19 +214,7 @@ public:
             B::forEach(n_, PredictHalfStep<Real, Dim>{view(), Real(0.5 * dt), eos_});
             // The midpoint rates' kernel is the first rates' (one rates kernel per scheme and body shape, for a
             // block reduction's cost); its maxima, into the words already read, are not wanted.
-            // The predictor moves a particle by dt/2 |u0|, so a pair's distance changes by at most dt max|u0|: the
-            // list of the first rates holds every midpoint pair while that is within its skin (with a margin for
-            // the rounding of the positions). max|u0| came with the guards of the step before (GuardCheck), or
-            // else max(c + |u|) bounds it. The next step's skin follows this step's need.
-            int use = NeighbourListView<Real>::build;
-            if (list_.capacity > 0) {
-                const double speed = speedKnown ? double(words[guardWord(parity ^ 1) + 1]) : report.maxSignal;
-                const double need = dt * speed, margin = 1e-3 * params_.h + 8 * std::numeric_limits<Real>::epsilon() * coordinateScale_;
-                report.neighbourListReused = need + margin < listSkin_;
-                if (report.neighbourListReused) use = NeighbourListView<Real>::reuse;
-                listSkin_ = std::min(listSkinMax * params_.h, std::max(listSkinMin * params_.h, 1.5 * need + margin));
-            }
-            launchRates(solidsAt(midHeight), earlierGuard, use, support);
+            launchRates(solidsAt(midHeight), earlierGuard);
         }
         GuardCheck<Real, Dim> guard{view(), {}, {}, Real(params_.rho0 * (1 - params_.densityBand)),
                                     Real(params_.rho0 * (1 + params_.densityBand)), decomposed_};
@@ -264,7 +238,6 @@ public:
         // the step changes no particle's speed by more than the sound speed (a weakly compressible run's premise).
         binning_ = Binning::stepStart;
         stepDisplacement_ = dt * report.maxSignal;
-        speedKnown_ = true;   // the corrector's guards reduce the speeds after it (GuardCheck)
         return report;
     }
 
@@ -277,7 +250,6 @@ public:
     // The start-of-step state is still in x0/u0/rho0 (the step only wrote the current state after it).
     void restorePreviousStep() override {
         binning_ = Binning::none;
-        speedKnown_ = false;
         B::forEach(n_, LoadStartState<Real, Dim>{view(), eos_});
         B::zero(words_, 0, wordCount);
         time_ = last_.time;
@@ -440,7 +412,7 @@ public:
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
                             behindWall_.bytes() + solidCellStart_.bytes() + wallRho_.bytes() + wallP_.bytes() +
-                            wallC_.bytes() + listIndex_.bytes() + listCount_.bytes();
+                            wallC_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x0_[d].bytes() + u0_[d].bytes() + uPrevious_[d].bytes() + a_[d].bytes() +
                      xLow_[d].bytes() + xLow0_[d].bytes() +
@@ -455,19 +427,8 @@ public:
         return fluid * bytesPerFluidParticle(integratorTraits(typeIndex<Integrators>(p.integrator)).keepsPreviousState) +
                solid * bytesPerBoundaryParticle() +
                (fluidCells + 1 + wallCells + 1) * sizeof(int) + B::SortScratch::bytesFor(fluid, fluidCells) +
-               wordCount * sizeof(Real) + (listOn(p) ? fluid * (listCapacity(p) + 1) * sizeof(int) : 0);
+               wordCount * sizeof(Real);
     }
-
-    // The neighbour list (solver/Rates.H): on where sphSchemes or else the backend says so. Its capacity, unless
-    // sphSchemes gives one: 1.2 x the particles at rest within the support and the largest skin (about 102 in 3D
-    // at h/dp 1.3, 29 in 2D); a particle with more takes the cell loop.
-    static bool listOn(const PhysicsParameters& p) { return p.neighbourList >= 0 ? p.neighbourList == 1 : B::neighbourList; }
-    static int listCapacity(const PhysicsParameters& p) {
-        if (p.neighbourListCapacity > 0) return p.neighbourListCapacity;
-        const double r = (p.supportRadius() + listSkinMax * p.h) / p.dp, pi = 3.14159265358979;
-        return static_cast<int>(std::ceil(1.2 * (Dim == 2 ? pi * r * r : 4.0 / 3.0 * pi * r * r * r)));
-    }
-    static constexpr double listSkinMax = 0.1, listSkinMin = 0.01;   // of h
 
 private:
     FluidView<Real, Dim> view() {
@@ -550,20 +511,14 @@ private:
     }
 
     // The rates with the CFL maxima into their words (backends' max2Into): the kernel without the body loop where
-    // the scene has no bodies (solver/Rates.H, withBodies). With a neighbour list: `use` it (build it with
-    // candidates within listReach, or reuse the one built last).
-    void launchRates(const SolidView<Real, Dim>& solids, const Real* earlierGuard, int use, double listReach) {
-        NeighbourListView<Real> list = list_;
-        list.use = list_.capacity > 0 ? use : NeighbourListView<Real>::off;
-        list.index = listIndex_.data();
-        list.count = listCount_.data();
-        list.reach2 = Real(listReach * listReach);
+    // the scene has no bodies (solver/Rates.H, withBodies).
+    void launchRates(const SolidView<Real, Dim>& solids, const Real* earlierGuard) {
         const auto launch = [&](auto withBodies) {
             const EvaluateRates<Real, Dim, S, decltype(withBodies)::value> rates{
                 view(), grid_, cellStart_.data(), solids, pair_, wall_,
                 Real(params_.supportRadius() * params_.supportRadius()), gravity_,
                 params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
-                params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows, list};
+                params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows};
             B::max2Into(n_, thenReduce(unlessFailed(rates, earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
                         words_.data() + maximaWord);
         };
@@ -691,19 +646,6 @@ private:
     Array<Real> uPrevious_[Dim], rhoPrevious_;
     bool previousHeld_ = false;   // they hold the step before's start state (not after a load, a restore, a failure)
     Array<int> id_, idSpare_, cell_, order_, cellStart_, behindWall_;
-    // The neighbour list (solver/Rates.H; empty without one): its entries, counts, capacity, and the skin the next
-    // step's first rates build it with (m). speedKnown_: words_ hold max|u| of the current state (beside the last
-    // step's guards), which a load, a restore or a failed step leave unknown.
-    Array<int> listIndex_, listCount_;
-    NeighbourListView<Real> list_;
-    double listSkin_ = 0;
-    bool speedKnown_ = false;
-    // The largest coordinate of the domain: positions round to about epsilon times it.
-    double coordinateScale_ = [this] {
-        double m = 1;
-        for (int d = 0; d < Dim; ++d) m = std::max({m, std::abs(params_.domainMin[d]), std::abs(params_.domainMax[d])});
-        return m;
-    }();
     typename B::SortScratch sortScratch_;
     typename B::Sequence sortSequence_[2];
     unsigned sorts_ = 0;   // its parity picks the sort's sequence and the step's guard word

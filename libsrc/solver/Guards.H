@@ -39,24 +39,21 @@ inline const char* guardMeaning(int code) {
     }
 }
 
-// The device's pass, reduced to the worst code with the corrector (backends/Combinators.H, ThenReduce), and
-// beside it the largest speed after the step: how far the next step's midpoint can move a particle (the
-// neighbour list's skin, EngineImpl::step).
+// The device's pass, reduced to the worst code with the corrector (backends/Combinators.H, ThenReduce).
 template <class Real, int Dim>
 struct GuardCheck {
     FluidView<Real, Dim> f;
     Real lo[Dim], hi[Dim];
     Real rhoMin, rhoMax;
     bool skipGhosts;   // a ghost is checked by the rank that owns it
-    SPH_HD void operator()(int i, Real& worst, Real& speed) const {
+    SPH_HD void operator()(int i, Real& worst, Real& unused) const {
+        unused = Real(0);
         if (skipGhosts && f.id[i] < 0) {
-            worst = speed = Real(0);
+            worst = Real(0);
             return;
         }
         const Packed4<Real> xRho = f.xRho[i], uP = f.uP[i];
         worst = Real(guardCode<Real, Dim>(xRho.v, uP.v, xRho.v[3], f.behindWall[i] != 0, lo, hi, rhoMin, rhoMax));
-        const Vec<Real, Dim> u = vectorPart<Real, Dim>(uP);
-        speed = msqrt(dot(u, u));
     }
 };
 

@@ -45,9 +45,6 @@ struct PhysicsParameters {
                                          // backend's best (CPU 1, CUDA 32; NOTES: benchmarks)
     int cutRows = -1;                    // rows of cells cut to the support sphere: 1 yes, 0 no (full rows),
                                          // -1 the backend's best (NOTES: benchmarks)
-    int neighbourList = -1;              // the rates from a neighbour list built each step (solver/Rates.H): 1 yes,
-                                         // 0 no, -1 the backend's choice
-    int neighbourListCapacity = 0;       // its entries a particle; 0: the engine's estimate (EngineImpl)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }

@@ -47,23 +47,6 @@ SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, c
     }
 }
 
-// A neighbour list of the fluid (sphSchemes `neighbourSearch { list yes; }`): particle i's candidates within
-// `reach2` of it, in the order the cell loop meets them, at index[k * n + i] (k < count[i]; consecutive
-// particles side by side, so a GPU warp's loads of its k-th entries are one transaction). A particle with more
-// than `capacity` has count[i] > capacity and takes the cell loop instead. Why: in the cell loop a warp runs the
-// pair terms as often as the lane with the most hits in the current chunk of candidates needs, row after row
-// (0.5-0.65 of the lanes busy on a jittered 3D lattice, NOTES); from a list each lane runs its own pairs only.
-template <class Real>
-struct NeighbourListView {
-    enum Use { off, build, reuse };   // reuse: the list built by the step's first evaluation
-    int use = off;
-    int* index = nullptr;
-    int* count = nullptr;
-    int capacity = 0;
-    Real reach2 = Real(0);   // built with (support + skin)^2: a midpoint's pairs are inside while no particle has
-                             // moved more than skin / 2 since (EngineImpl::step)
-};
-
 // Density rate and acceleration of each fluid particle (seed Eq. 6-9 plus the boundary's force); withBodies as
 // forEachBoundaryNeighbour's (the engine picks it by the scene, EngineImpl::launchRates).
 template <class Real, int Dim, class S, bool withBodies>
@@ -78,7 +61,6 @@ struct EvaluateRates {
     Vec<Real, Dim> gravity;
     int chunk;      // candidates tested before their pairs are evaluated, 1 .. maxNeighbourChunk
     bool cutRows;   // rows of cells cut to the support sphere around the particle (grid/CellGrid.H)
-    NeighbourListView<Real> list;
 
     using Particle = typename FluidPair<Real, Dim, S>::Particle;
 
@@ -89,48 +71,13 @@ struct EvaluateRates {
         Real densitySum = Real(0), diffusionSum = Real(0);
         Vec<Real, Dim> acceleration = Vec<Real, Dim>::zero();
 
-        int c[Dim];
-        grid.decode(f.cell[i], c);
-        // From the neighbour list: its entries are the cell loop's candidates inside reach2 in the cell loop's
-        // order, so the sums are the cell loop's, bit for bit (test), whether the list was built now or at the
-        // step's start (then the midpoint's pairs are all in it: EngineImpl::step checks the skin).
-        if (list.use != list.off) {
-            int count = 0;
-            if (list.use == list.build) {
-                int* entry = list.index + i;
-                grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
-                    for (int j = begin; j < end; ++j) {
-                        const Vec<Real, Dim> rij = pi.x - vectorPart<Real, Dim>(loadRecord(f.xRho, j));
-                        if (dot(rij, rij) < list.reach2 && j != i) {
-                            if (count < list.capacity) {
-                                *entry = j;
-                                entry += f.n;
-                            }
-                            ++count;
-                        }
-                    }
-                }, cutRows, pi.x);
-                list.count[i] = count;
-            } else {
-                count = list.count[i];
-            }
-            if (count <= list.capacity) {
-                const int* entry = list.index + i;
-                for (int k = 0; k < count; ++k, entry += f.n) {
-                    const Particle pj = particle(*entry);
-                    const Vec<Real, Dim> rij = pi.x - pj.x;
-                    const Real r2 = dot(rij, rij);
-                    if (r2 < support2) pair.accumulate(pi, pj, rij, r2, densitySum, diffusionSum, acceleration);
-                }
-                boundaryAndStore(i, pi, densitySum, diffusionSum, acceleration);
-                return;
-            }
-        }
         // Each range is taken in chunks, in two passes: find the candidates inside the support, then
         // evaluate those pairs. The threads of a GPU warp then run the pair terms together, about as often
         // as the most neighbours one of them has, instead of at every candidate where any one has a hit
         // (a quarter of the candidates are inside the support). The order of the sums is the same. Chunk 1
         // is the plain loop, which a CPU runs faster (NOTES: benchmarks).
+        int c[Dim];
+        grid.decode(f.cell[i], c);
         grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
             if (chunk == 1) {
                 for (int j = begin; j < end; ++j) {
@@ -159,11 +106,7 @@ struct EvaluateRates {
                 }
             }
         }, cutRows, pi.x);
-        boundaryAndStore(i, pi, densitySum, diffusionSum, acceleration);
-    }
 
-    SPH_HD SPH_INLINE void boundaryAndStore(int i, const Particle& pi, Real densitySum, Real diffusionSum,
-                                            Vec<Real, Dim> acceleration) const {
         bool behind = false;
         forEachBoundaryNeighbour<withBodies>(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
             behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, acceleration);

@@ -1,7 +1,6 @@
 // CPU against GPU on the same input, per field, after N steps: what the GPU tests share (testGpu.C,
 // testGpuSchemes.C). The tests skip themselves (REQUIRE_GPU, GTEST_SKIP) where no CUDA device is present.
 #pragma once
-#include <functional>
 #include <string>
 #include "setup/MakeCase.H"
 #include "solver/Engine.H"
@@ -31,9 +30,9 @@ sph::MadeCase tutorialCase(const std::string& tutorial, double dp);
 // time and body heights, as GoogleTest expectations). decomposed: the engine calls a decomposed run makes
 // (parallel/SlabPartition.C) without MPI: the fluid beyond mid-tank marked as ghosts (ids -(id + 1): left out of
 // the maxima and the guards) and the fluid replaced after every step by what was downloaded (replaceFluid).
-// onGpu: changes the device's parameters only (its rows of cells, its neighbour list; the CPU keeps its own).
+// gpuCutRows: the device's rows of cells (PhysicsParameters::cutRows; the CPU keeps its own choice).
 FieldError cpuAgainstGpu(sph::MadeCase made, int precisionBytes, int steps, bool decomposed = false,
-                         const std::function<void(sph::PhysicsParameters&)>& onGpu = {});
+                         int gpuCutRows = -1);
 
 // Each field against its bound (failures name `what`), and one line with the differences for the log.
 void expectWithin(const FieldError& e, const FieldError& bound, const std::string& what);

@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|check|neighbourList|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|check|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -18,7 +18,6 @@
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
 #   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float RK2 runs (about 2 min);
-#   neighbourList: the GPU tests, the rates from the neighbour list against the cell loop, the tutorials (about 4 min);
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
@@ -169,24 +168,6 @@ if [ "$mode" = check ]; then   # the GPU tests (above), the sampling and forces 
   appTests 'Forces.*:Probes.*:FunctionObjects.*:DummyWall.*'
   say "the tutorials as they are (with their function objects), float, RK2"
   fullRuns float
-  exit 0
-fi
-
-# neighbourList: the rates from the neighbour list against the cell loop, each integrator, 1M and 4M float, 1M double,
-# 2D; the sampling and forces tests on the device; the tutorials as they are; the kernels with the list.
-if [ "$mode" = neighbourList ]; then
-  appTests 'Forces.*:Probes.*:FunctionObjects.*:DummyWall.*'
-  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
-  removeFunctions "$plain/system/controlDict"
-  say "the neighbour list against the cell loop"
-  bench 90 -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet -list no,yes,no,yes
-  bench 90 -case "$plain" -dp 0.00266 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet -list no,yes
-  bench 60 -case "$plain" -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet -list no,yes
-  bench 40 -case $sr -dp 0.0062 -backend cuda -precision float -steps 1000 -list no,yes
-  say "the tutorials as they are (with their function objects), float, RK2"
-  fullRuns float
-  kernelTimes -list yes
-  say "done (neighbourList)"
   exit 0
 fi
 

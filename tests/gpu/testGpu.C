@@ -2,7 +2,6 @@
 // engine's own behaviour. Skipped (GTEST_SKIP) where no CUDA device is present; CI compiles them. Every scheme
 // combination against the CPU: testGpuSchemes.C.
 #include <gtest/gtest.h>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,12 +14,12 @@ using namespace sphtest;
 
 namespace {
 
-// Runs both backends for 200 steps and checks each field against its precision's bound; onGpu as
-// cpuAgainstGpu's, `how` says what it changed.
-void expectClose(const std::string& tutorial, double dp, int precisionBytes,
-                 const std::function<void(PhysicsParameters&)>& onGpu = {}, const std::string& how = "") {
-    const FieldError e = cpuAgainstGpu(tutorialCase(tutorial, dp), precisionBytes, 200, false, onGpu);
-    expectWithin(e, boundFor(precisionBytes), tutorial + (precisionBytes == 4 ? " float" : " double") + how + ", 200 steps");
+// Runs both backends for 200 steps and checks each field against its precision's bound.
+void expectClose(const std::string& tutorial, double dp, int precisionBytes, int gpuCutRows = -1) {
+    const FieldError e = cpuAgainstGpu(tutorialCase(tutorial, dp), precisionBytes, 200, false, gpuCutRows);
+    expectWithin(e, boundFor(precisionBytes),
+                 tutorial + (precisionBytes == 4 ? " float" : " double") +
+                     (gpuCutRows == 1 ? " (GPU rows cut to the support)" : "") + ", 200 steps");
 }
 
 } // namespace
@@ -39,30 +38,8 @@ TEST(GpuCompare, DamBreakDouble) {
 // rows: the double bound holds.
 TEST(GpuCompare, CutRowsMatchTheCpu) {
     REQUIRE_GPU();
-    const auto cut = [](PhysicsParameters& p) { p.cutRows = 1; };
-    expectClose("scottRussellWave2D", 0.01, 8, cut, " (GPU rows cut to the support)");
-    expectClose("damBreak3D", 0.03, 8, cut, " (GPU rows cut to the support)");
-}
-
-// The rates from the neighbour list on the device (built by the first rates, reused by the midpoint's) take the
-// cell loop's pairs in its order: the double bound holds, and the float one, for both integrators.
-TEST(GpuCompare, NeighbourListMatchesTheCpu) {
-    REQUIRE_GPU();
-    for (const char* integrator : {"rungeKutta2", "verlet"}) {
-        const auto list = [&](PhysicsParameters& p) {
-            p.neighbourList = 1;
-            p.integrator = integrator;
-        };
-        const std::string how = std::string(" (GPU neighbour list, both ") + integrator + ")";
-        for (int precision : {8, 4}) {
-            MadeCase sr = tutorialCase("scottRussellWave2D", 0.01), db = tutorialCase("damBreak3D", 0.03);
-            for (MadeCase* made : {&sr, &db}) {
-                made->parameters.integrator = integrator;
-                expectWithin(cpuAgainstGpu(*made, precision, 200, false, list), boundFor(precision),
-                             (made == &sr ? "scottRussellWave2D" : "damBreak3D") + how + (precision == 4 ? " float" : " double"));
-            }
-        }
-    }
+    expectClose("scottRussellWave2D", 0.01, 8, 1);
+    expectClose("damBreak3D", 0.03, 8, 1);
 }
 
 // Float: the backends round differently, so the bound is looser (floatBound, GpuComparison.H).

@@ -1,5 +1,4 @@
 // The generic engine on the CPU backend: conservation, the moving body's motion law, determinism.
-#include <algorithm>
 #include <gtest/gtest.h>
 #include <cmath>
 #include <random>
@@ -303,55 +302,6 @@ TEST(Engine, FloatPositionsTakeSmallStepsFarFromTheOrigin) {
         for (int n = 0; n < 1000; ++n) plain += 1e-4f * 1e-3f;
         EXPECT_EQ(plain, 3.9f);
     }
-}
-
-// The neighbour list (solver/Rates.H) holds the cell loop's candidates inside the support and a skin, in the
-// cell loop's order, so the rates from it are the cell loop's bit for bit: built by the first rates of a step
-// (Verlet: its only ones), reused by a two-stage integrator's midpoint while the skin holds the particles' moves
-// (not at the first step after a load: the speeds are not known yet, and max(c + |u|) dt is past the largest
-// skin), and with a capacity too small for most particles (they take the cell loop). Both precisions, 2D and 3D.
-TEST(Engine, NeighbourListEqualsTheCellLoop) {
-    for (int dim : {2, 3})
-        for (int precision : {4, 8})
-            for (const char* integrator : {"rungeKutta2", "verlet"}) {
-                PhysicsParameters p = freeBlockParameters(dim);
-                p.densityDiffusion = "deltaSPH";
-                p.integrator = integrator;
-                const CaseState initial = freeBlock(dim, dim == 2 ? 24 : 9, 5);
-                const int steps = 12;
-                auto run = [&](int list, int capacity, CaseState& s) {
-                    p.neighbourList = list;
-                    p.neighbourListCapacity = capacity;
-                    auto engine = makeHostEngine(precision, p);
-                    s = initial;
-                    engine->upload(s);
-                    std::vector<bool> reused;
-                    for (int n = 0; n < steps; ++n) reused.push_back(engine->step(TimeStepControl(), 1e9).neighbourListReused);
-                    engine->download(s);
-                    return reused;
-                };
-                CaseState cells, listed, small;
-                run(0, 0, cells);
-                const std::vector<bool> reused = run(1, 0, listed);
-                run(1, dim == 2 ? 20 : 70, small);   // about the mean count: some particles overflow
-                const std::string where = std::to_string(dim) + "D, " + std::to_string(precision) + "-byte reals, " + integrator;
-                for (const CaseState* s : {&listed, &small}) {
-                    const std::string which = where + (s == &small ? ", small capacity" : "");
-                    for (int d = 0; d < dim; ++d) {
-                        EXPECT_EQ(s->position[d], cells.position[d]) << which;
-                        EXPECT_EQ(s->velocity[d], cells.velocity[d]) << which;
-                    }
-                    EXPECT_EQ(s->density, cells.density) << which;
-                }
-                EXPECT_NE(cells.density, initial.density) << where;
-                const long reuses = std::count(reused.begin(), reused.end(), true);
-                if (std::string(integrator) == "rungeKutta2") {
-                    EXPECT_FALSE(reused[0]) << where;
-                    EXPECT_EQ(reuses, steps - 1) << where;
-                } else {
-                    EXPECT_EQ(reuses, 0) << where;
-                }
-            }
 }
 
 // The chunked rates loop (the GPU's default, 32) only regroups the plain loop's candidates, and rows cut to

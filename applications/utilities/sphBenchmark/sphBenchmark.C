@@ -14,7 +14,7 @@ Description
 
 Usage
     sphBenchmark -case dir [-dp 0.02,0.01] [-precision float,double] [-backend cpu,cuda]
-                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-list no,yes] [-integrator rungeKutta2,verlet]
+                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-integrator rungeKutta2,verlet]
                  [-steps 200] [-csv file]
     sphBenchmark -scene damBreakDualSPHysics [-integrator rungeKutta2,verlet] [-precision float] [-threads 2] [-csv file]
 \*---------------------------------------------------------------------------*/
@@ -31,7 +31,6 @@ static int sphBenchmark(int argc, char** argv) {
                              {"cellsPerSupport", "list", "Neighbour-grid cells across the support, 1 and/or 2 (default: sphSchemes)"},
                              {"chunk", "list", "Candidates tested before their pairs run, 1 to 32 (default: sphSchemes)"},
                              {"rows", "list", "Rows of cells: full, sphere (cut to the support; default: sphSchemes)"},
-                             {"list", "list", "The rates from a neighbour list: no, yes (default: sphSchemes)"},
                              {"integrator", "list", "Integrators, comma-separated (default: sphSchemes; -scene: rungeKutta2,verlet)"},
                              {"scene", "name", "A built-in scene instead of the case: damBreakDualSPHysics (issue 20)"},
                              {"steps", "n", "Timed steps per configuration (default 200)"},
@@ -50,11 +49,6 @@ static int sphBenchmark(int argc, char** argv) {
             const int cut = sph::cutRowsFromWord(w);
             if (cut < 0) throw sph::FatalError("-rows: expected full or sphere, got '" + w + "'");
             o.cutRows.push_back(cut);
-        }
-    if (args.found("list"))
-        for (const std::string& w : sph::parseWords(args.value("list"))) {
-            if (w != "yes" && w != "no") throw sph::FatalError("-list: expected no or yes, got '" + w + "'");
-            o.lists.push_back(w == "yes" ? 1 : 0);
         }
     if (args.found("integrator")) o.integrators = sph::parseWords(args.value("integrator"));
     if (args.found("scene")) o.scene = args.value("scene");
