@@ -17,7 +17,7 @@
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
-#   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float RK2 runs (about 2 min);
+#   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float runs, RK2 and Verlet (about 2 min);
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
@@ -166,8 +166,9 @@ compareBuilds() {
 
 if [ "$mode" = check ]; then   # the GPU tests (above), the sampling and forces tests on the device, the tutorials as they are
   appTests 'Forces.*:Probes.*:FunctionObjects.*:DummyWall.*'
-  say "the tutorials as they are (with their function objects), float, RK2"
+  say "the tutorials as they are (with their function objects), float, RK2 and Verlet"
   fullRuns float
+  FULL_INTEGRATOR=verlet fullRuns float
   exit 0
 fi
 
