@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|check|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|check|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -18,6 +18,7 @@
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
 #   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float runs, RK2 and Verlet (about 2 min);
+#   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
@@ -60,7 +61,7 @@ appTests() {
     tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran|^\[forces\]"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
-case $mode in accuracy|compare|features|seedCounts|timeToSolution) ;; *) gpuTests ;; esac
+case $mode in accuracy|compare|features|seedCounts|boundaries3D|timeToSolution) ;; *) gpuTests ;; esac
 [ "$mode" = quick ] || [ "$mode" = perf ] && appTests
 
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
@@ -231,6 +232,23 @@ if [ "$mode" = seedCounts ]; then
   SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries STILL_END=${STILL_END:-20} timeout 300 \
     bash tests/validation/runBoundaries stillTank2D stillTank3D 2>&1 | tee -a "$log"
   say "done (seedCounts)"
+  exit 0
+fi
+
+# boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky et al. (2014) at dp 0.005 (216k fluid) and 0.0033 (745k),
+# each kind (and the dummy walls' no slip at 0.005), then the still tank at dp 0.01 (16000 fluid) to 20 s (about 5 min
+# in all on an H200, 2026-12-24: NOTES "Repulsive against dummy walls").
+if [ "$mode" = boundaries3D ]; then
+  say "Lobovsky et al. (2014) in 3D at dp 0.005 and 0.0033, the still tank 3D at dp 0.01 to 20 s"
+  for v in "0.005 repulsive -" "0.005 dummy -" "0.005 dummy noSlip" "0.0033 repulsive -" "0.0033 dummy -"; do
+    set -- $v
+    slip=$3; [ "$slip" = - ] && slip=
+    SLIP=$slip SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries3D/lobovsky$1 BOUNDARIES=$2 \
+      LOBOVSKY3D_DP=$1 timeout 170 bash tests/validation/runBoundaries lobovsky3D 2>&1 | tee -a "$log"
+  done
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries3D STILL_END=20 STILL3D_DP=0.01 timeout 300 \
+    bash tests/validation/runBoundaries stillTank3D 2>&1 | tee -a "$log"
+  say "done (boundaries3D)"
   exit 0
 fi
 
