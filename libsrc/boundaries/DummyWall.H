@@ -21,8 +21,10 @@
 // Chosen over mDBC (English et al. 2022) because its extrapolation is a Shepard sum at the wall particle itself:
 // mDBC needs a ghost node mirrored into the fluid per wall particle (stored geometry) and a first-order
 // corrected interpolation there (a (Dim+1)^2 matrix inverted per wall particle per evaluation); NOTES.
-// sphSchemes: `boundary dummy; dummyCoeffs { slip noSlip|freeSlip; backstop 1; }` (free slip by default: the
-// tutorials' viscosity is the artificial one, an inviscid model; backstop 0 turns the backstop off).
+// sphSchemes: `boundary dummy; dummyCoeffs { slip noSlip|freeSlip|partialSlip; valueFraction 0.5; backstop 1; }`
+// (free slip by default: the tutorials' viscosity is the artificial one, an inviscid model; backstop 0 turns the
+// backstop off). partialSlip blends the two velocities, valueFraction times the no-slip one and the rest the
+// free-slip one (OpenFOAM's partialSlip: 1 is no slip, 0 free slip); only partialSlip reads valueFraction.
 #pragma once
 #include <cmath>
 #include "core/Math.H"
@@ -45,7 +47,7 @@ struct DummyWall {
     // before each evaluation of the rates.
     static constexpr bool carriesPressure = true;
 
-    bool noSlip;
+    Real noSlipShare;   // of the wall velocity: 0 free slip, 1 no slip (partialSlip's valueFraction)
     Real support2;
     Real halfSpacing;   // dp/2
     Real twiceBackground;   // 2 chi
@@ -53,17 +55,27 @@ struct DummyWall {
     Real inverseSpacing;   // 1/dp
     Real backstop;      // dummyCoeffs' backstop / dp^2
 
-    static bool noSlipOf(const PhysicsParameters& p) { return p.boundaryCoeffs.word("slip", "freeSlip") == "noSlip"; }
+    static double noSlipShareOf(const PhysicsParameters& p) {
+        const std::string slip = p.boundaryCoeffs.word("slip", "freeSlip");
+        return slip == "noSlip" ? 1 : slip == "partialSlip" ? p.boundaryCoeffs.number("valueFraction", 0) : 0;
+    }
 
     DummyWall() = default;
     explicit DummyWall(const PhysicsParameters& p)
-        : noSlip(noSlipOf(p)), support2(Real(p.supportRadius() * p.supportRadius())),
+        : noSlipShare(Real(noSlipShareOf(p))), support2(Real(p.supportRadius() * p.supportRadius())),
           halfSpacing(Real(0.5 * p.dp)), twiceBackground(Real(2 * p.chi)),
           lateral2(Real(0.25 * Dim * p.dp * p.dp)), inverseSpacing(Real(1 / p.dp)),
           backstop(Real(p.boundaryCoeffs.number("backstop", 1) / (p.dp * p.dp))) {}
     static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) {
-        coeffs.checkKeys({"slip", "backstop"});
-        if (coeffs.found("slip")) c.words["slip"] = coeffs.word("slip", {"noSlip", "freeSlip"});
+        coeffs.checkKeys({"slip", "valueFraction", "backstop"});
+        if (coeffs.found("slip")) c.words["slip"] = coeffs.word("slip", {"noSlip", "freeSlip", "partialSlip"});
+        const bool partial = c.word("slip", "freeSlip") == "partialSlip";
+        if (partial && !coeffs.found("valueFraction"))
+            coeffs.fail("slip", "partialSlip needs `valueFraction` (0 free slip .. 1 no slip)");
+        if (!partial && coeffs.found("valueFraction"))
+            coeffs.fail("valueFraction", "is read only with `slip partialSlip;`");
+        readNumber(coeffs, "valueFraction", Bound::nonNegative, c);
+        if (partial && c.number("valueFraction", 0) > 1) coeffs.fail("valueFraction", "must be at most 1 (no slip)");
         readNumber(coeffs, "backstop", Bound::nonNegative, c);
     }
 
@@ -120,13 +132,9 @@ struct DummyWall {
             Vec<Real, Dim> u = group.velocity;
             if (sumW > Real(0)) {
                 p = mmax((sumPW + dot(gravity, sumRhoRW)) / sumW, eos.chi);
-                const Vec<Real, Dim> uf = (Real(1) / sumW) * sumUW;
-                if (wall.noSlip) {
-                    u = Real(2) * group.velocity - uf;
-                } else {
-                    const Vec<Real, Dim> n = load<Real, Dim>(s.normal, k);
-                    u = uf - (Real(2) * dot(uf - group.velocity, n)) * n;
-                }
+                const Vec<Real, Dim> uf = (Real(1) / sumW) * sumUW, n = load<Real, Dim>(s.normal, k);
+                const Vec<Real, Dim> noSlip = Real(2) * group.velocity - uf, freeSlip = uf - (Real(2) * dot(uf - group.velocity, n)) * n;
+                u = wall.noSlipShare * noSlip + (Real(1) - wall.noSlipShare) * freeSlip;
             }
             const Real rho = eos.density(p);
             s.wallRho[k] = rho;

@@ -9,11 +9,15 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 #include "TestSupport.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
 #include "core/FatalError.H"
 #include "setup/MakeCase.H"
+#include "boundaries/DummyWall.H"
+#include "dictionary/Dictionary.H"
 
 using namespace sph;
 using namespace sphtest;
@@ -157,6 +161,37 @@ void writeObstacleTank(const std::string& c, bool dummy, const std::string& soli
 }
 
 } // namespace
+
+// dummyCoeffs' slip: partialSlip takes valueFraction (0 free slip .. 1 no slip, OpenFOAM's partialSlip), which no
+// other slip reads; a missing, misplaced or out-of-range fraction is named with the file and line.
+TEST(DummyWall, PartialSlipNeedsItsFractionAndOnlyItReadsIt) {
+    const PhysicsParameters p;
+    for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+             {"slip partialSlip;", "partialSlip needs `valueFraction`"},
+             {"slip noSlip;\nvalueFraction 0.5;", "is read only with `slip partialSlip;`"},
+             {"valueFraction 0.5;", "is read only with `slip partialSlip;`"},
+             {"slip partialSlip;\nvalueFraction 1.5;", "must be at most 1"},
+             {"slip partialSlip;\nvalueFraction -0.1;", "must not be negative"},
+             {"slip sticky;", "sticky"}}) {
+        Coefficients c;
+        try {
+            DummyWall<double, 2>::read(Dictionary::parse(text, "system/sphSchemes"), p, c);
+            ADD_FAILURE() << "accepted: " << text;
+        } catch (const FatalError& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find("system/sphSchemes:"), std::string::npos) << message;
+            EXPECT_NE(message.find(expected), std::string::npos) << message;
+        }
+    }
+    PhysicsParameters q;
+    DummyWall<double, 2>::read(Dictionary::parse("slip partialSlip;\nvalueFraction 0.25;", "system/sphSchemes"), q, q.boundaryCoeffs);
+    using Wall = DummyWall<double, 2>;
+    EXPECT_EQ(Wall::noSlipShareOf(q), 0.25);
+    q.boundaryCoeffs.words["slip"] = "noSlip";
+    EXPECT_EQ(Wall::noSlipShareOf(q), 1);
+    q.boundaryCoeffs.words["slip"] = "freeSlip";
+    EXPECT_EQ(Wall::noSlipShareOf(q), 0);
+}
 
 TEST(Solids, ObstacleIsLeftOutOfTheFillByHalfASpacingWithOutwardNormals) {
     for (const bool dummy : {false, true}) {

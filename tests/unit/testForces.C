@@ -118,34 +118,41 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
 // slip the wall's velocity is the fluid's mirrored, no tangential shear, and the walls' viscous part along x is what
 // the artificial viscosity's normal approach leaves (the back wall, and the surge's front). Over 0.1-0.3 s the
 // viscous x force with no slip is positive and several times the free-slip one's magnitude; the pressure part
-// holds the column back (negative: the back wall pushed towards -x) with either.
+// holds the column back (negative: the back wall pushed towards -x) with either. partialSlip's valueFraction
+// blends the two: 0 is free slip and 1 no slip, bit for bit, and 0.5 drags between them.
 TEST(Forces, NoSlipFloorDragsAlongTheFlowAndFreeSlipHardly) {
-    double viscousX[2] = {0, 0}, pressureX[2] = {0, 0};
-    for (const int noSlip : {0, 1}) {
-        TempDir dir(noSlip ? "forcesNoSlip" : "forcesFreeSlip");
+    struct Run { double viscousX, pressureX; std::string text; };
+    auto run = [](const std::string& name, const std::string& coeffs) {
+        TempDir dir(name);
         writeTankCase(dir.path, 0.01, 0.8, 0.2, 0.3, 0.3);
         std::string make = readFile(dir.path + "/system/sphMakeCaseDict");
         make.replace(make.find("max (0.8 0.2)"), 13, "max (0.2 0.2)");
         writeFile(dir.path + "/system/sphMakeCaseDict", make);
         std::string schemes = readFile(dir.path + "/system/sphSchemes");
-        schemes.replace(schemes.find("boundary repulsive;"), 19,
-                        std::string("boundary dummy;\ndummyCoeffs { slip ") + (noSlip ? "noSlip" : "freeSlip") + "; }");
+        schemes.replace(schemes.find("boundary repulsive;"), 19, "boundary dummy;\ndummyCoeffs { " + coeffs + " }");
         writeFile(dir.path + "/system/sphSchemes", schemes);
-        ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+        EXPECT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
         addFunctions(dir.path, {{"f", "        type forces;\n        executeInterval 1;\n        walls yes;\n"}});
         solve(dir.path);
-        const Series f = readSeries(seriesPath(dir.path, "f", "0", "forces"));
-        ASSERT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)"
+        const std::string path = seriesPath(dir.path, "f", "0", "forces");
+        const Series f = readSeries(path);
+        EXPECT_EQ(f.header.back(), "# Time\tstep\tFx(walls)\tFy(walls)\tMz(walls)\tFpx(walls)\tFpy(walls)\tFvx(walls)\tFvy(walls)"
                                    "\tMpz(walls)\tMvz(walls)");
-        viscousX[noSlip] = meanFrom(f, 7, 0.1);
-        pressureX[noSlip] = meanFrom(f, 5, 0.1);
-    }
+        return Run{meanFrom(f, 7, 0.1), meanFrom(f, 5, 0.1), readFile(path)};
+    };
+    const Run free = run("forcesFreeSlip", "slip freeSlip;"), noSlip = run("forcesNoSlip", "slip noSlip;");
+    const Run half = run("forcesHalfSlip", "slip partialSlip; valueFraction 0.5;");
     std::printf("[forces] column collapse, walls' x force over 0.1-0.3 s: free slip pressure %.4g viscous %.4g, no slip "
-                "pressure %.4g viscous %.4g N/m\n", pressureX[0], viscousX[0], pressureX[1], viscousX[1]);
-    EXPECT_GT(viscousX[1], 0);
-    EXPECT_GT(viscousX[1], 3 * std::abs(viscousX[0]));
-    EXPECT_LT(pressureX[0], 0);
-    EXPECT_LT(pressureX[1], 0);
+                "pressure %.4g viscous %.4g, partial slip 0.5 pressure %.4g viscous %.4g N/m\n", free.pressureX, free.viscousX,
+                noSlip.pressureX, noSlip.viscousX, half.pressureX, half.viscousX);
+    EXPECT_GT(noSlip.viscousX, 0);
+    EXPECT_GT(noSlip.viscousX, 3 * std::abs(free.viscousX));
+    EXPECT_LT(free.pressureX, 0);
+    EXPECT_LT(noSlip.pressureX, 0);
+    EXPECT_GT(half.viscousX, free.viscousX + 0.2 * (noSlip.viscousX - free.viscousX));
+    EXPECT_LT(half.viscousX, noSlip.viscousX - 0.2 * (noSlip.viscousX - free.viscousX));
+    EXPECT_EQ(run("forcesSlip0", "slip partialSlip; valueFraction 0;").text, free.text);
+    EXPECT_EQ(run("forcesSlip1", "slip partialSlip; valueFraction 1;").text, noSlip.text);
 }
 
 TEST(Forces, UnknownBodyAndNoGroupAreNamedByFileAndLine) {
