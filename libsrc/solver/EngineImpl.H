@@ -282,14 +282,14 @@ public:
     // ---- Sampling at points (Engine::sample, solver/Sampling.H) ----------------------------------------------
     // Right after a step the cell arrays still bin the fluid as the step's sort left it, in cell order by the
     // step's start positions: the points search that binning as many cells wider as a particle can have moved
-    // since (one at the tutorials' CFL numbers), and the call is one launch and one wait for the device. Otherwise
+    // since (one at the tutorials' CFL numbers), and the call is two launches (a point's rows of cells, then their
+    // sums: solver/Sampling.H) and one wait for the device. Otherwise
     // (after an upload, a failed step, or a displacement of more than two cells) the fluid is first binned by its
     // current positions into cell_, order_, cellStart_ and the sort's scratch, which nothing reads between steps
     // and the next sort rewrites from the same positions. Either way a run that samples is bit for bit the run that
     // does not (test), and the sums are the same to rounding (the order they are added in differs; test). The
     // points' small arrays grow to the largest call and are not counted in deviceBytes (a few kB, the rows' sums up
-    // to a few MB); the points
-    // are uploaded only when they differ from the last call's.
+    // to a few MB); the points are uploaded only when they differ from the last call's.
     std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
         std::vector<PointSums> result(points.size());
         if (points.empty()) return result;
