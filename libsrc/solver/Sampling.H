@@ -38,19 +38,22 @@ struct SamplePointRow {
 
     SPH_HD void operator()(int item) const {
         const int k = item / grid.rowCount();
-        double out[sampleWidth<Dim>] = {};   // in registers, stored once (solver/PartialSums.H says why)
-        store(item, out);
         Vec<Real, Dim> x;
+        bool inReach = true;
         for (int d = 0; d < Dim; ++d) {
             x[d] = points[k * Dim + d];
-            // Beyond the grid's reach (or not a number): no particle within the support; inside, the cell
-            // coordinates are well within an int's range.
+            // Beyond the grid's reach (or not a number): no particle within the support, an empty row; inside, the
+            // cell coordinates are well within an int's range.
             const Real cell = (x[d] - grid.origin[d]) * grid.invCellSize;
-            if (!(cell > Real(-grid.reach - 1) && cell < Real(grid.n[d] + grid.reach + 1))) return;
+            inReach = inReach && cell > Real(-grid.reach - 1) && cell < Real(grid.n[d] + grid.reach + 1);
         }
-        int c[Dim], begin, end;
-        grid.coords(x, c);
-        grid.rowRange(c, cellStart, item - k * grid.rowCount(), begin, end);
+        int begin = 0, end = 0;
+        if (inReach) {
+            int c[Dim];
+            grid.coords(x, c);
+            grid.rowRange(c, cellStart, item - k * grid.rowCount(), begin, end);
+        }
+        double out[sampleWidth<Dim>] = {};   // in registers, stored once (solver/PartialSums.H says why)
         for (int s = begin; s < end; ++s) {
             const int j = order ? order[s] : s;
             const Packed4<Real> xRho = f.xRho[j];
@@ -65,10 +68,6 @@ struct SamplePointRow {
             const Packed4<Real> uP = f.uP[j];
             for (int d = 0; d < Dim; ++d) out[3 + d] += wv * double(uP.v[d]);
         }
-        store(item, out);
-    }
-
-    SPH_HD SPH_INLINE void store(int item, const double* out) const {
         for (int w = 0; w < sampleWidth<Dim>; ++w) sums[item * sampleWidth<Dim> + w] = out[w];
     }
 };
