@@ -34,4 +34,34 @@ struct ThenReduce {
 template <class Step, class Reduction>
 ThenReduce<Step, Reduction> thenReduce(const Step& step, const Reduction& reduction) { return {step, reduction}; }
 
+// The most threads that may share one particle's sums (a warp: the device adds their shares by shuffles).
+constexpr int maxThreadsPerParticle = 32;
+// A thread count the split takes (0: the backend's choice).
+constexpr bool validThreadsPerParticle(long t) { return t >= 0 && t <= maxThreadsPerParticle && (t & (t - 1)) == 0; }
+
+// A per-particle step whose sums split into shares, then a per-particle reduction of what it wrote, for the
+// backends' max2IntoSplit: split.partial(i, part, parts) sums share `part` of `parts` (a power of two up to
+// maxThreadsPerParticle), Split::add joins two shares, split.finish(i, sum) stores the particle's result. The
+// device gives a particle `parts` adjacent lanes of a warp where one lane each would leave it half empty (a
+// tutorial-sized scene); the shares then meet in a fixed tree, so a run repeats bit for bit. Nothing is
+// stored while the step before has failed (*failed > 0, as UnlessFailed); the reduction runs regardless.
+template <class Real, class Split, class Reduction>
+struct SplitThenReduce {
+    Split split;
+    Reduction reduction;
+    const Real* failed;
+    using Partial = typename Split::Partial;
+    using SplitStep = Split;
+    SPH_HD bool active() const { return !(*failed > Real(0)); }
+    // The whole particle in one thread (parts 1).
+    SPH_HD void operator()(int i, Real& a, Real& b) const {
+        if (active()) split.finish(i, split.partial(i, 0, 1));
+        reduction(i, a, b);
+    }
+};
+template <class Real, class Split, class Reduction>
+SplitThenReduce<Real, Split, Reduction> splitThenReduce(const Split& split, const Reduction& reduction, const Real* failed) {
+    return {split, reduction, failed};
+}
+
 } // namespace sph

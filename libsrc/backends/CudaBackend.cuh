@@ -6,9 +6,11 @@
 #include <cub/cub.cuh>
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
+#include "backends/Combinators.H"
 #include "core/FatalError.H"
 
 namespace sph {
@@ -52,6 +54,60 @@ __global__ void max2Kernel(int n, F f, typename MaxBits<Real>::Bits* out) {
     if (i < n) {
         Real ai, bi;
         f(i, ai, bi);
+        a = MaxBits<Real>::bits(ai);
+        b = MaxBits<Real>::bits(bi);
+    }
+    for (int offset = 16; offset > 0; offset /= 2) {
+        a = max(a, __shfl_down_sync(0xffffffffu, a, offset));
+        b = max(b, __shfl_down_sync(0xffffffffu, b, offset));
+    }
+    __shared__ Bits warpA[32], warpB[32];
+    const int warp = threadIdx.x / 32, warps = blockDim.x / 32;
+    if ((threadIdx.x & 31) == 0) {
+        warpA[warp] = a;
+        warpB[warp] = b;
+    }
+    __syncthreads();
+    if (threadIdx.x == 0) {
+        for (int w = 1; w < warps; ++w) {
+            a = max(a, warpA[w]);
+            b = max(b, warpB[w]);
+        }
+        atomicMax(out, a);
+        atomicMax(out + 1, b);
+    }
+}
+
+// A plain struct of 4-byte words from lane (this lane ^ offset) of the warp.
+template <class T>
+__device__ T shuffleXor(const T& value, int offset) {
+    static_assert(sizeof(T) % sizeof(unsigned) == 0, "a share is whole 32-bit words");
+    constexpr int words = sizeof(T) / sizeof(unsigned);
+    unsigned w[words];
+    memcpy(w, &value, sizeof(T));
+    for (int k = 0; k < words; ++k) w[k] = __shfl_xor_sync(0xffffffffu, w[k], offset);
+    T other;
+    memcpy(&other, w, sizeof(T));
+    return other;
+}
+
+// max2Kernel for a SplitThenReduce (backends/Combinators.H): `parts` adjacent lanes per particle (parts = 1 <<
+// partBits), each sums its share; the shares meet by shuffles, every lane of the particle taking the same sum in
+// the same order (addition commutes exactly), and the particle's first lane stores it and gives the maxima.
+template <class Real, class F>
+__global__ void max2SplitKernel(int n, int partBits, F f, typename MaxBits<Real>::Bits* out) {
+    using Bits = typename MaxBits<Real>::Bits;
+    const long long thread = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+    const int i = static_cast<int>(thread >> partBits), parts = 1 << partBits, part = static_cast<int>(thread & (parts - 1));
+    const bool active = i < n && f.active();
+    typename F::Partial share{};
+    if (active) share = f.split.partial(i, part, parts);
+    for (int offset = parts / 2; offset > 0; offset /= 2) F::SplitStep::add(share, shuffleXor(share, offset));
+    Bits a = 0, b = 0;
+    if (i < n && part == 0) {
+        if (active) f.split.finish(i, share);
+        Real ai, bi;
+        f.reduction(i, ai, bi);
         a = MaxBits<Real>::bits(ai);
         b = MaxBits<Real>::bits(bi);
     }
@@ -149,6 +205,37 @@ struct CudaBackend {
         if (n <= 0) return;
         max2Kernel<Real><<<(n + blockSize - 1) / blockSize, blockSize>>>(n, f, reinterpret_cast<Bits*>(out));
         SPH_CUDA_CHECK(cudaGetLastError());
+    }
+
+    // max2Into for a SplitThenReduce (backends/Combinators.H), `parts` lanes per particle (a power of two up to a warp).
+    template <class Real, class F>
+    static void max2IntoSplit(int n, int parts, const F& f, Real* out) {
+        if (parts == 1) return max2Into(n, f, out);
+        using Bits = typename MaxBits<Real>::Bits;
+        if (n <= 0) return;
+        int partBits = 0;
+        while ((1 << partBits) < parts) ++partBits;
+        const long long threads = static_cast<long long>(n) << partBits;
+        max2SplitKernel<Real><<<static_cast<unsigned>((threads + blockSize - 1) / blockSize), blockSize>>>(
+            n, partBits, f, reinterpret_cast<Bits*>(out));
+        SPH_CUDA_CHECK(cudaGetLastError());
+    }
+
+    // Threads that share a particle's rates when the scene does not say: up to 4, as long as the launch stays within
+    // half the threads the device holds at once. A tutorial's 30k particles, one thread each, fill an eighth of an
+    // H100 and leave each thread's latency bare: 4 threads took its RK2 step from 0.382 to 0.213 ms, 8 gave 0.235, and
+    // at 241k fluid particles one thread was best (NOTES: threads per particle).
+    static int threadsPerParticle(int n) {
+        static const long long resident = [] {
+            int device = 0, sms = 0, perSm = 0;
+            SPH_CUDA_CHECK(cudaGetDevice(&device));
+            SPH_CUDA_CHECK(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device));
+            SPH_CUDA_CHECK(cudaDeviceGetAttribute(&perSm, cudaDevAttrMaxThreadsPerMultiProcessor, device));
+            return static_cast<long long>(sms) * perSm;
+        }();
+        int parts = 1;
+        while (parts < 4 && static_cast<long long>(n) * parts * 2 <= resident / 2) parts *= 2;
+        return parts;
     }
 
     template <class T>

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <vector>
+#include "backends/Combinators.H"
 
 namespace sph {
 
@@ -48,6 +49,34 @@ struct HostBackend {
         out[0] = a;
         out[1] = b;
     }
+
+    // max2Into for a SplitThenReduce (backends/Combinators.H) whose particles are split into `parts` shares: each
+    // particle's shares one after another, joined in the device's order (lane k takes lane k + offset's sum, offset
+    // parts/2 first), so that both backends give the same sums for the same split. The CPU itself is best at 1
+    // (threadsPerParticle).
+    template <class Real, class F>
+    static void max2IntoSplit(int n, int parts, const F& f, Real* out) {
+        if (parts == 1) return max2Into(n, f, out);
+        Real a = out[0], b = out[1];
+#pragma omp parallel for reduction(max : a, b) schedule(dynamic, 256)
+        for (int i = 0; i < n; ++i) {
+            if (f.active()) {
+                typename F::Partial share[maxThreadsPerParticle];
+                for (int part = 0; part < parts; ++part) share[part] = f.split.partial(i, part, parts);
+                for (int offset = parts / 2; offset > 0; offset /= 2)
+                    for (int part = 0; part < offset; ++part) F::SplitStep::add(share[part], share[part + offset]);
+                f.split.finish(i, share[0]);
+            }
+            Real ai, bi;
+            f.reduction(i, ai, bi);
+            a = std::max(a, ai);
+            b = std::max(b, bi);
+        }
+        out[0] = a;
+        out[1] = b;
+    }
+    // Threads that share a particle's rates when the scene does not say: one (a CPU core has no idle lanes).
+    static int threadsPerParticle(int /*n*/) { return 1; }
 
     template <class T>
     static void zero(Array<T>& a, std::size_t first, std::size_t count) { std::fill_n(a.data() + first, count, T(0)); }

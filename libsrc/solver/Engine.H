@@ -83,6 +83,7 @@ public:
     virtual double time() const = 0;
     virtual std::string describe() const = 0;   // backend, precision, template choices
     virtual std::size_t deviceBytes() const = 0;   // memory held for particle data
+    virtual int threadsPerParticle() const = 0;    // threads that share a particle's rates (after upload)
 };
 
 enum class Backend { cpu, cuda };

@@ -95,6 +95,7 @@ private:
     void uploadFluid(const CaseState& s) {
         binning_ = Binning::none;
         n_ = static_cast<int>(s.fluidCount());
+        threadsPerParticle_ = params_.threadsPerParticle > 0 ? params_.threadsPerParticle : B::threadsPerParticle(n_);
         std::vector<Packed4<Real>> xRho(n_), uP(n_);
         for (int i = 0; i < n_; ++i) {
             Vec<Real, Dim> x, u;
@@ -405,8 +406,10 @@ public:
           << S::Kernel::name << ", viscosity " << S::Viscosity::name << ", density diffusion " << S::Diffusion::name
           << ", boundary " << S::Boundary::name << ", " << params_.integrator << ", " << params_.bodies.size()
           << " moving bod" << (params_.bodies.size() == 1 ? "y" : "ies");
+        if (threadsPerParticle_ > 1) o << ", rates on " << threadsPerParticle_ << " threads a particle";
         return o.str();
     }
+    int threadsPerParticle() const override { return threadsPerParticle_; }
 
     std::size_t deviceBytes() const override {
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
@@ -510,8 +513,9 @@ private:
         return s;
     }
 
-    // The rates with the CFL maxima into their words (backends' max2Into): the kernel without the body loop where
-    // the scene has no bodies (solver/Rates.H, withBodies).
+    // The rates with the CFL maxima into their words (backends' max2IntoSplit, each particle's sums split over
+    // threadsPerParticle_ threads): the kernel without the body loop where the scene has no bodies (solver/Rates.H,
+    // withBodies).
     void launchRates(const SolidView<Real, Dim>& solids, const Real* earlierGuard) {
         const auto launch = [&](auto withBodies) {
             const EvaluateRates<Real, Dim, S, decltype(withBodies)::value> rates{
@@ -519,8 +523,8 @@ private:
                 Real(params_.supportRadius() * params_.supportRadius()), gravity_,
                 params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
                 params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows};
-            B::max2Into(n_, thenReduce(unlessFailed(rates, earlierGuard), SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
-                        words_.data() + maximaWord);
+            B::max2IntoSplit(n_, threadsPerParticle_, splitThenReduce(rates, SignalAndAcceleration<Real, Dim>{view(), decomposed_}, earlierGuard),
+                             words_.data() + maximaWord);
         };
         if (solids.groups > 1) launch(std::true_type{});
         else launch(std::false_type{});
@@ -637,6 +641,7 @@ private:
     double time_ = 0, previousDeltaT_ = 0;
     std::int64_t step_ = 0;
     int n_ = 0;
+    int threadsPerParticle_ = 1;   // threads that share a particle's rates (backends' max2IntoSplit)
     Array<Packed4<Real>> xRho_, uP_;   // the current state (solver/FluidView.H)
     Array<Real> x0_[Dim], u0_[Dim], a_[Dim];
     static constexpr bool compensated = FluidView<Real, Dim>::compensated;

@@ -45,6 +45,8 @@ struct PhysicsParameters {
                                          // backend's best (CPU 1, CUDA 32; NOTES: benchmarks)
     int cutRows = -1;                    // rows of cells cut to the support sphere: 1 yes, 0 no (full rows),
                                          // -1 the backend's best (NOTES: benchmarks)
+    int threadsPerParticle = 0;          // threads that share a particle's rates: a power of two up to 32, 0 the
+                                         // backend's choice by the fluid count (NOTES: threads per particle)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }

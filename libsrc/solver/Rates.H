@@ -29,9 +29,11 @@ SPH_HD SPH_INLINE typename FluidPair<Real, Dim, S>::Particle fluidParticle(const
 // a moving body drives the fluid and must not sink through the surface layer: full strength.
 // withBodies false visits the fixed walls alone (group 0, which never moves) for a scene without bodies: without
 // the loop over groups and their frames the float 3D rates kernel needs 48 registers instead of 56 (NOTES).
+// part and parts: only the candidates begin + part, begin + part + parts, ... of each range (a thread's share of
+// a particle, EvaluateRates::partial).
 template <bool withBodies, class Real, int Dim, class Wall, class Visit>
 SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, const Wall& wall, const Vec<Real, Dim>& x,
-                                                const Vec<Real, Dim>& u, const Visit& visit) {
+                                                const Vec<Real, Dim>& u, const Visit& visit, int part = 0, int parts = 1) {
     const Real wallEps = wall.depthFactor(x);
     const int groups = withBodies ? s.groups : 1;
     for (int g = 0; g < groups; ++g) {
@@ -42,7 +44,7 @@ SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, c
         int cg[Dim];
         group.grid.coords(xg, cg);
         group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
-            for (int k = begin; k < end; ++k) visit(g, xg, ug, depthEps, k);
+            for (int k = begin + part; k < end; k += parts) visit(g, xg, ug, depthEps, k);
         });
     }
 }
@@ -66,10 +68,25 @@ struct EvaluateRates {
 
     SPH_HD SPH_INLINE Particle particle(int j) const { return fluidParticle<Real, Dim, S>(f, j); }
 
-    SPH_HD void operator()(int i) const {
-        const Particle pi = particle(i);
-        Real densitySum = Real(0), diffusionSum = Real(0);
+    // A particle's sums, or a thread's share of them (backends/Combinators.H, SplitThenReduce).
+    struct Partial {
+        Real density = Real(0), diffusion = Real(0);
         Vec<Real, Dim> acceleration = Vec<Real, Dim>::zero();
+        int behind = 0;
+    };
+    SPH_HD SPH_INLINE static void add(Partial& sum, const Partial& share) {
+        sum.density += share.density;
+        sum.diffusion += share.diffusion;
+        sum.acceleration += share.acceleration;
+        sum.behind |= share.behind;
+    }
+
+    // Particle i's sums over share `part` of `parts`: the candidates begin + part, begin + part + parts, ... of
+    // every range of cells (parts 1: all of them), so each of the threads that share a particle takes every
+    // row's candidates side by side with the others, and their loads coalesce.
+    SPH_HD Partial partial(int i, int part, int parts) const {
+        const Particle pi = particle(i);
+        Partial sum;
 
         // Each range is taken in chunks, in two passes: find the candidates inside the support, then
         // evaluate those pairs. The threads of a GPU warp then run the pair terms together, about as often
@@ -80,42 +97,46 @@ struct EvaluateRates {
         grid.decode(f.cell[i], c);
         grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
             if (chunk == 1) {
-                for (int j = begin; j < end; ++j) {
+                for (int j = begin + part; j < end; j += parts) {
                     const Vec<Real, Dim> rij = pi.x - f.position(j);
                     const Real r2 = dot(rij, rij);
                     if (r2 < support2 && j != i)
-                        pair.accumulate(pi, particle(j), rij, r2, densitySum, diffusionSum, acceleration);
+                        pair.accumulate(pi, particle(j), rij, r2, sum.density, sum.diffusion, sum.acceleration);
                 }
                 return;
             }
             // The candidates inside are bits of a mask, not a list: a list indexed by a counter lives in
             // the GPU thread's local memory (a 144-byte stack frame), the mask in one register. The particle
             // itself is cleared from the mask once per chunk, not tested at every candidate.
-            for (int first = begin; first < end; first += chunk) {
-                const int last = end - first > chunk ? first + chunk : end;
+            const int span = chunk * parts;
+            for (int first = begin + part; first < end; first += span) {
+                const int last = end - first > span ? first + span : end;
                 unsigned inside = 0, bit = 1;
-                for (int j = first; j < last; ++j, bit <<= 1) {
+                for (int j = first; j < last; j += parts, bit <<= 1) {
                     const Vec<Real, Dim> rij = pi.x - vectorPart<Real, Dim>(loadRecord(f.xRho, j));
                     if (dot(rij, rij) < support2) inside |= bit;
                 }
-                if (i >= first && i < last) inside &= ~(1u << (i - first));
+                if (i >= first && i < last && (i - first) % parts == 0) inside &= ~(1u << ((i - first) / parts));
                 for (; inside != 0; inside &= inside - 1) {
-                    const Particle pj = particle(first + lowestSetBit(inside));
+                    const Particle pj = particle(first + parts * lowestSetBit(inside));
                     const Vec<Real, Dim> rij = pi.x - pj.x;
-                    pair.accumulate(pi, pj, rij, dot(rij, rij), densitySum, diffusionSum, acceleration);
+                    pair.accumulate(pi, pj, rij, dot(rij, rij), sum.density, sum.diffusion, sum.acceleration);
                 }
             }
         }, cutRows, pi.x);
 
         bool behind = false;
         forEachBoundaryNeighbour<withBodies>(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
-            behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, densitySum, acceleration);
-        });
+            behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, sum.density, sum.acceleration);
+        }, part, parts);
+        sum.behind = behind;
+        return sum;
+    }
 
-        acceleration += gravity;
-        f.behindWall[i] = behind;
-        store<Real, Dim>(f.a, i, acceleration);
-        f.drho[i] = pi.rho * densitySum + diffusionSum;
+    SPH_HD void finish(int i, const Partial& sum) const {
+        f.behindWall[i] = sum.behind;
+        store<Real, Dim>(f.a, i, sum.acceleration + gravity);
+        f.drho[i] = f.density(i) * sum.density + sum.diffusion;
     }
 };
 

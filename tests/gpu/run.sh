@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|check|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|check|split|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -17,6 +17,7 @@
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
 #             (Eq. 15, the surface at the centres and half a spacing above), then the still tanks to 20 s (issue 18);
+#   split:    the rates split over threads a particle from the tutorials' counts to 1M, the tests, the tutorials (about 6 min);
 #   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float runs, RK2 and Verlet (about 2 min);
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
@@ -80,17 +81,19 @@ fullRuns() {
   for precision in "$@"; do
     for c in scottRussellWave2D:0.0062 damBreak3D:0.0134; do
       name=${c%%:*}; dp=${c##*:}
-      run=/tmp/full_${name}_$precision${FULL_INTEGRATOR:+_$FULL_INTEGRATOR}${FULL_PLAIN:+_plain}
+      run=/tmp/full_${name}_$precision${FULL_INTEGRATOR:+_$FULL_INTEGRATOR}${FULL_PLAIN:+_plain}${FULL_SPLIT:+_split$FULL_SPLIT}
       rm -rf "$run" && cp -r tutorials/$name "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd
       sed -i "s/^precision .*/precision       $precision;/; s/^backend .*/backend         cuda;/" "$run/system/controlDict"
       sed -i "s/^integrator .*/integrator      ${FULL_INTEGRATOR:-rungeKutta2};/" "$run/system/sphSchemes"
       # FULL_PLAIN=1: without the tutorial's function objects (probes every step cost a wait for the device each)
       [ -n "${FULL_PLAIN:-}" ] && removeFunctions "$run/system/controlDict"
+      # FULL_SPLIT=N: the rates on N threads a particle instead of the backend's choice
+      [ -n "${FULL_SPLIT:-}" ] && echo "neighbourSearch { threadsPerParticle $FULL_SPLIT; }" >> "$run/system/sphSchemes"
       "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
       start=$(date +%s%N)
       timeout ${FULL_LIMIT:-60} "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
       end=$(date +%s%N)
-      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2}${FULL_PLAIN:+ (no function objects)} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2}${FULL_PLAIN:+ (no function objects)}${FULL_SPLIT:+ ($FULL_SPLIT threads a particle)} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
       grep -E "^(End of run|Mean steps|Wall time)" "$run/log.sphSolve" | tee -a "$log"
       mkdir -p "$res/$(basename "$run")" && cp -r "$run/postProcessing" "$run/log.sphSolve" "$res/$(basename "$run")/" 2>/dev/null
     done
@@ -170,6 +173,31 @@ if [ "$mode" = check ]; then   # the GPU tests (above), the sampling and forces 
   say "the tutorials as they are (with their function objects), float, RK2 and Verlet"
   fullRuns float
   FULL_INTEGRATOR=verlet fullRuns float
+  exit 0
+fi
+
+# split: the rates split over 1, 2, 4 (and 8) threads a particle (backends' max2IntoSplit) from the tutorials' counts
+# to 1M, each integrator, float; the GPU tests (small scenes: split by the backend's choice against the CPU's whole
+# particles), the sampling and forces tests on the device, and the tutorials on one thread a particle and on the
+# backend's choice, with their function objects and without (about 6 min).
+if [ "$mode" = split ]; then
+  say "threads per particle: the tutorials' counts to 1M, float, RK2 and Verlet"
+  bench 60 -case $sr -dp 0.0062 -backend cuda -precision float -integrator rungeKutta2,verlet -threadsPerParticle 1,2,4,8 -steps 2000
+  bench 60 -case $db -dp 0.0134 -backend cuda -precision float -integrator rungeKutta2,verlet -threadsPerParticle 1,2,4,8 -steps 2000
+  bench 60 -case $db -dp 0.0106,0.0085 -backend cuda -precision float -integrator rungeKutta2 -threadsPerParticle 0,1,2,4 -steps 1000
+  bench 60 -case $db -dp 0.00672 -backend cuda -precision float -integrator rungeKutta2,verlet -threadsPerParticle 1,2 -steps 500
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision float -integrator rungeKutta2 -threadsPerParticle 0,1,2 -steps 200
+  gpuTests
+  appTests 'Forces.*:Probes.*:FunctionObjects.*:DummyWall.*:SplitRates.*'
+  say "the tutorials as they are (with their function objects), float, RK2 and Verlet: one thread a particle, the backend's split"
+  FULL_SPLIT=1 fullRuns float
+  FULL_SPLIT=1 FULL_INTEGRATOR=verlet fullRuns float
+  fullRuns float
+  FULL_INTEGRATOR=verlet fullRuns float
+  say "the tutorials without their function objects, the backend's split"
+  FULL_PLAIN=1 fullRuns float
+  FULL_PLAIN=1 FULL_INTEGRATOR=verlet fullRuns float
+  say "done (split)"
   exit 0
 fi
 

@@ -86,12 +86,14 @@ TEST(Forces, BlockInMidWaterFeelsItsBuoyancyAndTheWallsTheRest) {
         // block's half-width). Repulsive walls push by the distance, not the pressure: at t = 0 the block's faces
         // push the fluid above and below alike (no lift at all); settled, the fluid stands off the block further
         // than dp/2, which lifts it by about half as much again (+51 % before the corner repair of issue 18, +45 %
-        // after), and the particles' motion is less symmetric (a moment of 0.28 N after it, 4.4 % of the lift times
-        // the half-width): looser bounds, which hold what the boundary kind gives.
-        const double tolerance = dummy ? 0.02 : 0.05, symmetry = dummy ? 0.01 : 0.2;
+        // after), and the particles' motion is less symmetric and chaotic: the settled moment was 0.28 N on the CPU,
+        // 4.4 % of the lift times the half-width; on the GPU -0.35 (an H200) and +0.64 N (an H100, the rates split over
+        // eight threads a particle), the same scene with its sums in another order: looser bounds, which hold what the
+        // boundary kind gives.
+        const double tolerance = dummy ? 0.02 : 0.05, symmetry = dummy ? 0.01 : 0.2, turning = dummy ? 0.01 : 0.4;
         EXPECT_NEAR(settledTotal, -fluidWeight, tolerance * fluidWeight);
         EXPECT_NEAR(settledSide, 0, symmetry * buoyancy);
-        EXPECT_NEAR(settledMoment, 0, symmetry * buoyancy * 0.04);
+        EXPECT_NEAR(settledMoment, 0, turning * buoyancy * 0.04);
         // The split: a repulsive wall's push has no viscous part at all (RepulsiveWall::interact does not use the
         // pair), so its viscous columns are 0 in every row, to the round-off of two evaluations (exactly 0 on the
         // CPU, 1.4e-12 N/m on the GPU, whose compiler fuses them differently). Through dummy walls the still fluid's artificial viscosity

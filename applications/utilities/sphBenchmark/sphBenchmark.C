@@ -14,7 +14,7 @@ Description
 
 Usage
     sphBenchmark -case dir [-dp 0.02,0.01] [-precision float,double] [-backend cpu,cuda]
-                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-integrator rungeKutta2,verlet]
+                 [-threads 1,2] [-cellsPerSupport 1,2] [-chunk 1,16] [-rows full,sphere] [-threadsPerParticle 1,8] [-integrator rungeKutta2,verlet]
                  [-steps 200] [-csv file]
     sphBenchmark -scene damBreakDualSPHysics [-integrator rungeKutta2,verlet] [-precision float] [-threads 2] [-csv file]
 \*---------------------------------------------------------------------------*/
@@ -31,6 +31,7 @@ static int sphBenchmark(int argc, char** argv) {
                              {"cellsPerSupport", "list", "Neighbour-grid cells across the support, 1 and/or 2 (default: sphSchemes)"},
                              {"chunk", "list", "Candidates tested before their pairs run, 1 to 32 (default: sphSchemes)"},
                              {"rows", "list", "Rows of cells: full, sphere (cut to the support; default: sphSchemes)"},
+                             {"threadsPerParticle", "list", "Threads sharing a particle's rates, 0 (the backend's choice) or 1 to 32 (default: sphSchemes)"},
                              {"integrator", "list", "Integrators, comma-separated (default: sphSchemes; -scene: rungeKutta2,verlet)"},
                              {"scene", "name", "A built-in scene instead of the case: damBreakDualSPHysics (issue 20)"},
                              {"steps", "n", "Timed steps per configuration (default 200)"},
@@ -50,6 +51,8 @@ static int sphBenchmark(int argc, char** argv) {
             if (cut < 0) throw sph::FatalError("-rows: expected full or sphere, got '" + w + "'");
             o.cutRows.push_back(cut);
         }
+    if (args.found("threadsPerParticle"))
+        for (double t : sph::parseList(args.value("threadsPerParticle"))) o.threadsPerParticle.push_back(int(t));
     if (args.found("integrator")) o.integrators = sph::parseWords(args.value("integrator"));
     if (args.found("scene")) o.scene = args.value("scene");
     if (args.found("steps")) o.steps = static_cast<int>(args.scalar("steps"));

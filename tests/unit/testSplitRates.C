@@ -1,0 +1,98 @@
+// The rates split over several threads a particle (backends' max2IntoSplit: the device's choice for a scene too
+// small to fill it). Each thread takes every parts-th candidate of each range of cells, and the shares are added
+// in a fixed tree, so a split run is the whole-particle run regrouped: equal to rounding, with each wall kind, a
+// moving body, 2D and 3D, the plain and the chunked loop; and it repeats itself bit for bit.
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include "TestSupport.H"
+#include "caseio/CaseSettings.H"
+#include "setup/MakeCase.H"
+#include "solver/Engine.H"
+
+using namespace sph;
+using namespace sphtest;
+
+namespace {
+
+// steps double-precision CPU steps of a made case with the rates split `parts` ways and the rates loop's chunk.
+CaseState stepped(const MadeCase& made, PhysicsParameters p, int parts, int chunk, int steps) {
+    p.threadsPerParticle = parts;
+    p.neighbourChunk = chunk;
+    auto engine = makeHostEngine(8, p);
+    engine->upload(made.state);
+    EXPECT_EQ(engine->threadsPerParticle(), parts);
+    TimeStepControl control;
+    for (int n = 0; n < steps; ++n) engine->step(control, 1e9);
+    CaseState s = made.state;
+    engine->download(s);
+    return s;
+}
+
+// The largest difference of position (in dp), velocity (in the fastest particle's speed) and density (in rho0).
+struct Difference {
+    double position = 0, velocity = 0, density = 0;
+};
+Difference difference(const CaseState& a, const CaseState& b, const PhysicsParameters& p) {
+    Difference d;
+    double fastest = 0;
+    for (std::size_t i = 0; i < a.fluidCount(); ++i) {
+        double speed2 = 0;
+        for (int k = 0; k < a.dimension; ++k) {
+            d.position = std::max(d.position, std::abs(a.position[k][i] - b.position[k][i]) / p.dp);
+            d.velocity = std::max(d.velocity, std::abs(a.velocity[k][i] - b.velocity[k][i]));
+            speed2 += a.velocity[k][i] * a.velocity[k][i];
+        }
+        fastest = std::max(fastest, std::sqrt(speed2));
+        d.density = std::max(d.density, std::abs(a.density[i] - b.density[i]) / p.rho0);
+    }
+    d.velocity /= fastest;
+    return d;
+}
+
+} // namespace
+
+TEST(SplitRates, SharesOfAParticleAddUpToItsWholeSumsWithEachWallKind) {
+    struct Scene { const char* tutorial; const char* boundary; double dp; };
+    for (const Scene scene : {Scene{"scottRussellWave2D", "repulsive", 0.04}, Scene{"scottRussellWave2D", "dummy", 0.015},
+                              Scene{"damBreak3D", "repulsive", 0.05}, Scene{"damBreakObstacle3D", "dummy", 0.04}}) {
+        TempDir dir("splitRates");
+        copyTutorial(scene.tutorial, dir.path, 0.1, 0.1);
+        setEntry(dir.path + "/system/sphSchemes", "boundary", scene.boundary);
+        const MadeCase made = makeCase(dir.path, scene.dp);
+        PhysicsParameters p = made.parameters;
+        readSchemes(dir.path, p);
+        const std::string what = std::string(scene.tutorial) + ", " + scene.boundary;
+        for (int chunk : {1, 32}) {
+            const CaseState whole = stepped(made, p, 1, chunk, 20);
+            EXPECT_GT(difference(whole, made.state, p).position, 1e-4) << what << ": the particles moved";
+            for (int parts : {2, 8, 32}) {
+                const CaseState split = stepped(made, p, parts, chunk, 20);
+                const Difference d = difference(split, whole, p);
+                const std::string where = what + ", chunk " + std::to_string(chunk) + ", " + std::to_string(parts) + " shares";
+                EXPECT_LT(d.position, 1e-11) << where;
+                EXPECT_LT(d.velocity, 1e-9) << where;
+                EXPECT_LT(d.density, 1e-11) << where;
+                if (parts == 8) {
+                    const CaseState again = stepped(made, p, parts, chunk, 20);
+                    EXPECT_EQ(again.position[0], split.position[0]) << where;
+                    EXPECT_EQ(again.velocity[1], split.velocity[1]) << where;
+                    EXPECT_EQ(again.density, split.density) << where;
+                }
+            }
+        }
+    }
+}
+
+TEST(SplitRates, SchemesRefuseAThreadCountThatIsNotAPowerOfTwo) {
+    TempDir dir("splitRatesBad");
+    copyTutorial("damBreak3D", dir.path, 0.1, 0.1);
+    PhysicsParameters p = makeCase(dir.path, 0.05).parameters;
+    const std::string schemes = dir.path + "/system/sphSchemes";
+    writeFile(schemes, readFile(schemes) + "\nneighbourSearch { threadsPerParticle 3; }\n");
+    const std::string message = errorOf([&] { readSchemes(dir.path, p); });
+    EXPECT_NE(message.find("sphSchemes"), std::string::npos) << message;
+    EXPECT_NE(message.find("threadsPerParticle"), std::string::npos) << message;
+    EXPECT_NE(message.find("got 3"), std::string::npos) << message;
+}
