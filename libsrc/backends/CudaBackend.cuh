@@ -44,19 +44,10 @@ struct MaxBits<double> {
     __device__ static Bits bits(double x) { return static_cast<Bits>(__double_as_longlong(x)); }
 };
 
-// One thread per element, as forEachKernel, so that a heavy functor (the rates with their CFL maxima) keeps
-// its launch shape; the block's maxima meet in shared memory and one thread per block does the atomics.
-template <class Real, class F>
-__global__ void max2Kernel(int n, F f, typename MaxBits<Real>::Bits* out) {
-    using Bits = typename MaxBits<Real>::Bits;
-    Bits a = 0, b = 0;
-    const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < n) {
-        Real ai, bi;
-        f(i, ai, bi);
-        a = MaxBits<Real>::bits(ai);
-        b = MaxBits<Real>::bits(bi);
-    }
+// Raises out[0] and out[1] to the block's maxima of every thread's a and b: the warp's by shuffles, the warps' in
+// shared memory, then one thread's atomics. Every thread of the block calls it.
+template <class Bits>
+__device__ void raiseToBlockMaxima(Bits a, Bits b, Bits* out) {
     for (int offset = 16; offset > 0; offset /= 2) {
         a = max(a, __shfl_down_sync(0xffffffffu, a, offset));
         b = max(b, __shfl_down_sync(0xffffffffu, b, offset));
@@ -76,6 +67,22 @@ __global__ void max2Kernel(int n, F f, typename MaxBits<Real>::Bits* out) {
         atomicMax(out, a);
         atomicMax(out + 1, b);
     }
+}
+
+// One thread per element, as forEachKernel, so that a heavy functor (the rates with their CFL maxima) keeps
+// its launch shape; the block's maxima meet in shared memory and one thread per block does the atomics.
+template <class Real, class F>
+__global__ void max2Kernel(int n, F f, typename MaxBits<Real>::Bits* out) {
+    using Bits = typename MaxBits<Real>::Bits;
+    Bits a = 0, b = 0;
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n) {
+        Real ai, bi;
+        f(i, ai, bi);
+        a = MaxBits<Real>::bits(ai);
+        b = MaxBits<Real>::bits(bi);
+    }
+    raiseToBlockMaxima(a, b, out);
 }
 
 // A plain struct of 4-byte words from lane (this lane ^ offset) of the warp.
@@ -111,25 +118,7 @@ __global__ void max2SplitKernel(int n, int partBits, F f, typename MaxBits<Real>
         a = MaxBits<Real>::bits(ai);
         b = MaxBits<Real>::bits(bi);
     }
-    for (int offset = 16; offset > 0; offset /= 2) {
-        a = max(a, __shfl_down_sync(0xffffffffu, a, offset));
-        b = max(b, __shfl_down_sync(0xffffffffu, b, offset));
-    }
-    __shared__ Bits warpA[32], warpB[32];
-    const int warp = threadIdx.x / 32, warps = blockDim.x / 32;
-    if ((threadIdx.x & 31) == 0) {
-        warpA[warp] = a;
-        warpB[warp] = b;
-    }
-    __syncthreads();
-    if (threadIdx.x == 0) {
-        for (int w = 1; w < warps; ++w) {
-            a = max(a, warpA[w]);
-            b = max(b, warpB[w]);
-        }
-        atomicMax(out, a);
-        atomicMax(out + 1, b);
-    }
+    raiseToBlockMaxima(a, b, out);
 }
 
 static __global__ void iotaKernel(int n, int* v) {
