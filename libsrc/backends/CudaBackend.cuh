@@ -210,10 +210,7 @@ struct CudaBackend {
         SPH_CUDA_CHECK(cudaGetLastError());
     }
 
-    // Threads that share a particle's rates when the scene does not say: up to 4, as long as the launch stays within
-    // half the threads the device holds at once. A tutorial's 30k particles, one thread each, fill an eighth of an
-    // H100 and leave each thread's latency bare: 4 threads took its RK2 step from 0.382 to 0.213 ms, 8 gave 0.235, and
-    // at 241k fluid particles one thread was best (NOTES: threads per particle).
+    // Threads that share a particle's rates when the scene does not say (backends/Combinators.H).
     static int threadsPerParticle(int n) {
         static const long long resident = [] {
             int device = 0, sms = 0, perSm = 0;
@@ -222,9 +219,7 @@ struct CudaBackend {
             SPH_CUDA_CHECK(cudaDeviceGetAttribute(&perSm, cudaDevAttrMaxThreadsPerMultiProcessor, device));
             return static_cast<long long>(sms) * perSm;
         }();
-        int parts = 1;
-        while (parts < 4 && static_cast<long long>(n) * parts * 2 <= resident / 2) parts *= 2;
-        return parts;
+        return threadsPerParticleFor(n, resident);
     }
 
     template <class T>

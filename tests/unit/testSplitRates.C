@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 #include "TestSupport.H"
+#include "backends/Combinators.H"
 #include "caseio/CaseSettings.H"
 #include "setup/MakeCase.H"
 #include "solver/Engine.H"
@@ -95,4 +96,17 @@ TEST(SplitRates, SchemesRefuseAThreadCountThatIsNotAPowerOfTwo) {
     EXPECT_NE(message.find("sphSchemes"), std::string::npos) << message;
     EXPECT_NE(message.find("threadsPerParticle"), std::string::npos) << message;
     EXPECT_NE(message.find("got 3"), std::string::npos) << message;
+}
+
+// The device's choice by the fluid count, on an H100's 132 x 2048 resident threads: the counts measured there
+// (NOTES: threads per particle) get the thread count that was fastest for them.
+TEST(SplitRates, DeviceChoiceIsTheFastestMeasuredOnAnH100) {
+    const long long h100 = 132LL * 2048;
+    EXPECT_EQ(threadsPerParticleFor(21881, h100), 4);    // 0.120 / 0.107 / 0.099 / 0.102 ms at 1 / 2 / 4 / 8
+    EXPECT_EQ(threadsPerParticleFor(30118, h100), 4);    // 0.381 / 0.265 / 0.212 / 0.234
+    EXPECT_EQ(threadsPerParticleFor(61852, h100), 2);    // 0.376 / 0.295 / 0.305
+    EXPECT_EQ(threadsPerParticleFor(121835, h100), 1);   // 0.472 / 0.465 / 0.489: one is within 1.5 %
+    EXPECT_EQ(threadsPerParticleFor(240944, h100), 1);   // 0.655 / 0.718
+    EXPECT_EQ(threadsPerParticleFor(988604, h100), 1);   // 1.836 / 2.392
+    EXPECT_EQ(threadsPerParticleFor(1, h100), 4);
 }
