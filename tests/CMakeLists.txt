@@ -16,7 +16,7 @@ file(GLOB gpuSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.C ${CMA
 if(SPH_HAVE_CUDA)
   list(FILTER gpuSources EXCLUDE REGEX "\\.cu$")
   set_source_files_properties(${gpuSources} PROPERTIES LANGUAGE CXX)
-  list(APPEND gpuSources ${CMAKE_CURRENT_SOURCE_DIR}/gpu/DeviceMemory.cu)
+  list(APPEND gpuSources ${CMAKE_CURRENT_SOURCE_DIR}/gpu/DeviceMemory.cu ${CMAKE_CURRENT_SOURCE_DIR}/gpu/DeviceSort.cu)
   add_executable(sphGpuTests ${gpuSources} ${CMAKE_CURRENT_SOURCE_DIR}/unit/TestSupport.C)
   target_link_libraries(sphGpuTests PRIVATE sph GTest::gtest GTest::gtest_main CUDA::cudart)
   target_compile_definitions(sphGpuTests PRIVATE

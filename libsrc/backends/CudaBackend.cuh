@@ -1,5 +1,5 @@
 // The CUDA backend: device arrays, one thread per particle for every functor of the step, a max
-// reduction for the CFL condition, and a stable radix sort (cub) for the cell list. Same interface as
+// reduction for the CFL condition, and a stable counting sort for the cell list. Same interface as
 // backends/HostBackend.H; the generic engine runs unchanged on either. Every call and launch is checked.
 #pragma once
 #include <cuda_runtime.h>
@@ -121,16 +121,28 @@ __global__ void max2SplitKernel(int n, int partBits, F f, typename MaxBits<Real>
     raiseToBlockMaxima(a, b, out);
 }
 
-static __global__ void iotaKernel(int n, int* v) {
+// The counting sort by key (sortByKey): each key's count into slot[key] (slot = cellStart + 1, zeroed) ...
+static __global__ void keyCountKernel(int n, const int* key, int* slot) {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < n) v[i] = i;
+    if (i < n) atomicAdd(slot + key[i], 1);
 }
 
-// Particles per cell, counted into cellStart (zeroed), which an in-place exclusive sum then turns into
-// cellStart[c] = the first sorted position of cell c (for c = 0 .. nKeys).
-static __global__ void cellCountKernel(int n, const int* sortedKey, int* count) {
+// ... then, the counts scanned into each key's first position, every element into a place of its key's range (in
+// the order the atomics happen to come: not yet stable); slot[key] ends at the key's end, the next key's start ...
+static __global__ void keyScatterKernel(int n, const int* key, int* slot, int* placed) {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < n) atomicAdd(count + sortedKey[i], 1);
+    if (i < n) placed[atomicAdd(slot + key[i], 1)] = i;
+}
+
+// ... and each element to its rank by index within its key's range [start[k], start[k + 1]): the stable order,
+// whatever order the scatter left (a cell holds a few particles, so a rank is a few comparisons).
+static __global__ void keyStableOrderKernel(int n, const int* key, const int* start, const int* placed, int* order) {
+    const int p = blockIdx.x * blockDim.x + threadIdx.x;
+    if (p >= n) return;
+    const int i = placed[p], k = key[i], begin = start[k], end = start[k + 1];
+    int rank = 0;
+    for (int q = begin; q < end; ++q) rank += placed[q] < i;
+    order[begin + rank] = i;
 }
 
 struct CudaBackend {
@@ -236,62 +248,51 @@ struct CudaBackend {
     // The sort's working arrays, one set per engine: a recorded sort (Sequence) holds their addresses, so
     // another engine of another size must not reallocate them (two live in a process: the GPU tests).
     struct SortScratch {
-        Array<int> index, sortedKey;
+        Array<int> placed;
         Array<char> temp;
-        std::size_t bytes() const { return index.bytes() + sortedKey.bytes() + temp.bytes(); }
+        std::size_t bytes() const { return placed.bytes() + temp.bytes(); }
         // What sortByKey will hold for n keys below nKeys: bytes() then, cub's temporary storage asked of cub
         // (a size query: nothing is sorted, nothing allocated). Beyond an int's range the engine cannot run
         // anyway; cub is asked for the largest count it takes.
         static double bytesFor(double n, double nKeys) {
-            const int items = static_cast<int>(std::min(n, 2147483647.0)), keys = static_cast<int>(std::min(nKeys, 2147483646.0));
-            std::size_t sortBytes = 0, scanBytes = 0;
-            cub::DeviceRadixSort::SortPairs(nullptr, sortBytes, static_cast<const int*>(nullptr), static_cast<int*>(nullptr),
-                                            static_cast<const int*>(nullptr), static_cast<int*>(nullptr), items, 0, keyBits(keys));
-            cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, static_cast<int*>(nullptr), static_cast<int*>(nullptr), keys + 1);
-            return 2 * n * sizeof(int) + double(std::max(sortBytes, scanBytes));
+            const int keys = static_cast<int>(std::min(nKeys, 2147483646.0));
+            std::size_t scanBytes = 0;
+            cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, static_cast<int*>(nullptr), static_cast<int*>(nullptr), keys);
+            return n * sizeof(int) + double(scanBytes);
         }
     };
 
-    // The bits the radix sort looks at for keys below nKeys.
-    static int keyBits(int nKeys) {
-        int bits = 1;
-        while ((1 << bits) <= nKeys && bits < 31) ++bits;
-        return bits;
-    }
-
-    // Stable radix sort of (key, index) pairs: ties keep index order, exactly as the host's counting sort,
-    // so both backends visit neighbours in the same order.
+    // Stable counting sort of the indices 0 .. n-1 by key in [0, nKeys): order[k] is the k-th in key order, ties in
+    // index order, exactly as the host's counting sort, so both backends visit neighbours in the same order;
+    // cellStart[c] the first sorted position of key c, cellStart[nKeys] = n. Five launches at memory speed: the
+    // counts, their scan (cellStart's, which the cell list needs anyway), a scatter and the stable order within
+    // each key. It replaced cub's radix sort of (key, index) pairs (2026-12-24), whose dozen short kernels cost a
+    // tutorial-sized step as much as its rates (NOTES: where a tutorial's step goes).
     static void sortByKey(int n, int nKeys, const int* key, Array<int>& order, Array<int>& cellStart, SortScratch& s) {
         order.resize(n);
         cellStart.resize(std::size_t(nKeys) + 1);
-        s.index.resize(n);
-        s.sortedKey.resize(n);
-        if (n > 0) {
-            iotaKernel<<<(n + blockSize - 1) / blockSize, blockSize>>>(n, s.index.data());
-            SPH_CUDA_CHECK(cudaGetLastError());
-            const int bits = keyBits(nKeys);
-            std::size_t tempBytes = 0;
-            SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, tempBytes, key, s.sortedKey.data(), s.index.data(),
-                                                           order.data(), n, 0, bits));
-            if (tempBytes > s.temp.size()) s.temp.resize(tempBytes);
-            SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(s.temp.data(), tempBytes, key, s.sortedKey.data(),
-                                                           s.index.data(), order.data(), n, 0, bits));
-        }
-        // cellStart by counts and a prefix sum: O(n + cells) at memory speed. A binary search per cell took
-        // 5 % of a 1M-particle 3D step on an H100 (NOTES: where a step's time goes).
+        s.placed.resize(n);
+        int* slot = cellStart.data() + 1;   // key k's count, then its running place, then its end (k + 1's start)
         SPH_CUDA_CHECK(cudaMemsetAsync(cellStart.data(), 0, (std::size_t(nKeys) + 1) * sizeof(int)));
+        const unsigned blocks = (n + blockSize - 1) / blockSize;
         if (n > 0) {
-            cellCountKernel<<<(n + blockSize - 1) / blockSize, blockSize>>>(n, s.sortedKey.data(), cellStart.data());
+            keyCountKernel<<<blocks, blockSize>>>(n, key, slot);
             SPH_CUDA_CHECK(cudaGetLastError());
         }
         std::size_t scanBytes = 0;
-        SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, cellStart.data(), cellStart.data(), nKeys + 1));
+        SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, slot, slot, nKeys));
         if (scanBytes > s.temp.size()) s.temp.resize(scanBytes);
-        SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(s.temp.data(), scanBytes, cellStart.data(), cellStart.data(), nKeys + 1));
+        SPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(s.temp.data(), scanBytes, slot, slot, nKeys));
+        if (n > 0) {
+            keyScatterKernel<<<blocks, blockSize>>>(n, key, slot, s.placed.data());
+            SPH_CUDA_CHECK(cudaGetLastError());
+            keyStableOrderKernel<<<blocks, blockSize>>>(n, key, cellStart.data(), s.placed.data(), order.data());
+            SPH_CUDA_CHECK(cudaGetLastError());
+        }
     }
 
     // A fixed sequence of launches, recorded once as a CUDA graph and then replayed as one launch: the
-    // sort is a dozen short kernels, each a launch the host would make (the 2D steps are launch-bound, NOTES). The
+    // sort is several short kernels, each a launch the host would make (the 2D steps are launch-bound, NOTES). The
     // first run is not recorded, so that it sizes the scratch arrays (nothing may be allocated while
     // recording); the second records. What the sequence launches must see the same pointers and sizes on
     // every run: reset() when they change. Launches go to the per-thread default stream (the library is

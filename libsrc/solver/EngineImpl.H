@@ -462,7 +462,7 @@ private:
     // all fields into that order, as the start of the step; neighbours are then close in memory. The same
     // launches every step, so the device replays them as one (backends/CudaBackend.cuh, Sequence): one
     // sequence for each way round the two id arrays are. While the step before has failed (earlierGuard,
-    // UnlessFailed) nothing of the state changes; the radix sort of the unchanged cells is harmless.
+    // UnlessFailed) nothing of the state changes; the sort of the unchanged cells is harmless.
     void sortFluid(const Real* earlierGuard) {
         swapSortedSets();
         sortSequence_[sorts_++ & 1].run([this, earlierGuard] {

@@ -3,9 +3,12 @@
 // combination against the CPU: testGpuSchemes.C.
 #include <gtest/gtest.h>
 #include <map>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 #include "DeviceMemory.H"
+#include "DeviceSort.H"
 #include "GpuComparison.H"
 #include "core/FatalError.H"
 
@@ -135,4 +138,19 @@ TEST(GpuEngine, OutOfMemoryIsAClearError) {
     EXPECT_NE(message.find("out of device memory"), std::string::npos) << message;
     EXPECT_NE(message.find(std::to_string(made.state.fluidCount()) + " fluid"), std::string::npos) << message;
     EXPECT_NE(message.find("bytes of cuda memory needed"), std::string::npos) << message;
+}
+
+// The device's counting sort gives the host's order exactly (ties in index order) and the same cell starts: random
+// keys with many ties, one key holding a tenth of the elements (a crowded cell), empty keys, and no elements.
+TEST(GpuEngine, DeviceSortIsTheHostSortExactly) {
+    REQUIRE_GPU();
+    std::mt19937 random(7);
+    for (const auto& [n, nKeys] : std::vector<std::pair<int, int>>{{0, 5}, {1, 1}, {1000, 37}, {100003, 250000}, {300000, 4096}}) {
+        std::vector<int> key(n);
+        std::uniform_int_distribution<int> anyKey(0, nKeys - 1);
+        for (int i = 0; i < n; ++i) key[i] = i % 10 == 3 ? nKeys / 2 : anyKey(random);
+        const SortResult device = deviceSortByKey(key, nKeys), host = hostSortByKey(key, nKeys);
+        EXPECT_EQ(device.order, host.order) << n << " keys below " << nKeys;
+        EXPECT_EQ(device.cellStart, host.cellStart) << n << " keys below " << nKeys;
+    }
 }
