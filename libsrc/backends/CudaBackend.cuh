@@ -345,6 +345,38 @@ struct CudaBackend {
         bool recordable_ = true;
     };
 
+    // Page-locked host memory, which a copy from the device fills without the host waiting for it.
+    template <class T>
+    class HostBuffer {
+    public:
+        HostBuffer() = default;
+        HostBuffer(const HostBuffer&) = delete;
+        HostBuffer& operator=(const HostBuffer&) = delete;
+        ~HostBuffer() { if (data_) cudaFreeHost(data_); }
+        void reserve(std::size_t n) {   // grows only (freeing waits for the device)
+            if (n <= capacity_) return;
+            if (data_) SPH_CUDA_CHECK(cudaFreeHost(data_));
+            data_ = nullptr;
+            capacity_ = 0;
+            SPH_CUDA_CHECK(cudaMallocHost(reinterpret_cast<void**>(&data_), n * sizeof(T)));
+            capacity_ = n;
+        }
+        const T* data() const { return data_; }
+        T* data() { return data_; }
+    private:
+        T* data_ = nullptr;
+        std::size_t capacity_ = 0;
+    };
+    // The first count elements of a into h once the device gets there; the host reads h after a later wait (a read,
+    // a download, synchronize), which the stream's order puts behind the copy.
+    template <class T>
+    static void downloadAsync(const Array<T>& a, std::size_t count, HostBuffer<T>& h) {
+        h.reserve(count);
+        if (count)
+            SPH_CUDA_CHECK(cudaMemcpyAsync(h.data(), a.data(), count * sizeof(T), cudaMemcpyDeviceToHost, cudaStreamPerThread));
+    }
+    static void synchronize() { SPH_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread)); }
+
     template <class T>
     static void upload(Array<T>& a, const std::vector<T>& host) {
         a.resize(host.size());

@@ -81,6 +81,15 @@ struct HostBackend {
     template <class T>
     static void zero(Array<T>& a, std::size_t first, std::size_t count) { std::fill_n(a.data() + first, count, T(0)); }
 
+    // Host memory a copy from the device may land in without a wait (pinned on the device backend).
+    template <class T>
+    using HostBuffer = std::vector<T>;
+    // The first count elements of a into h, without waiting on the device backend (here at once).
+    template <class T>
+    static void downloadAsync(const Array<T>& a, std::size_t count, HostBuffer<T>& h) { h.assign(a.data(), a.data() + count); }
+    // Waits for everything queued (nothing is, here).
+    static void synchronize() {}
+
     // A few words to the host (the device backend waits here for what was queued before).
     template <class T>
     static void read(const Array<T>& a, T* host) { std::copy(a.data(), a.data() + a.size(), host); }

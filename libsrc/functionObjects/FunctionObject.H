@@ -37,6 +37,13 @@ public:
     // Records the state the engine holds at `step` (counted from the case's start, so a restart goes on
     // counting) and `time`. Called only on a state that passed its guards.
     virtual void execute(Engine& engine, std::int64_t step, double time) = 0;
+    // An object that may run a step behind (sampling: Engine::sampleAhead) says so; sphSolve's loop then does not
+    // wait for a step's guards before executing it, and the object writes a step's record only once a later step
+    // has passed them: at its next execute, or at settle.
+    virtual bool stepBehind() const { return false; }
+    // Writes what it holds of steps before failedStep, after a wait for the device, and drops the rest (the record
+    // of a step that failed its guards, or of the step a collapse undid). The end of a run settles everything.
+    virtual void settle(Engine&, std::int64_t /*failedStep*/) {}
 
 private:
     std::string name_;

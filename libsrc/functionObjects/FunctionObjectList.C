@@ -1,7 +1,9 @@
 #include "functionObjects/FunctionObjectList.H"
 #include <algorithm>
 #include <iomanip>
+#include <limits>
 #include "dictionary/Dictionary.H"
+#include "solver/Engine.H"
 
 namespace sph {
 
@@ -36,8 +38,8 @@ FunctionObjectList::FunctionObjectList(const RunStart& start, bool parallel, con
     for (const Enabled& e : enabled) objects_.push_back({e.make(e.name, *e.dict, start), e.type, e.executeInterval});
 }
 
-bool FunctionObjectList::due(std::int64_t step) const {
-    return std::any_of(objects_.begin(), objects_.end(), [&](const Scheduled& s) { return due(s, step); });
+bool FunctionObjectList::dueAfterGuards(std::int64_t step) const {
+    return std::any_of(objects_.begin(), objects_.end(), [&](const Scheduled& s) { return due(s, step) && !s.object->stepBehind(); });
 }
 
 void FunctionObjectList::run(Scheduled& s, Engine& engine, std::int64_t step, double time) {
@@ -54,6 +56,13 @@ void FunctionObjectList::execute(Engine& engine, std::int64_t step, double time)
 void FunctionObjectList::end(Engine& engine, std::int64_t step, double time) {
     for (Scheduled& s : objects_)
         if (s.lastStep != step) run(s, engine, step, time);
+    settle(engine, std::numeric_limits<std::int64_t>::max());
+}
+
+void FunctionObjectList::settle(Engine& engine, std::int64_t failedStep) {
+    if (std::none_of(objects_.begin(), objects_.end(), [](const Scheduled& s) { return s.object->stepBehind(); })) return;
+    engine.synchronize();
+    for (Scheduled& s : objects_) Stopwatch::add(s.seconds, [&] { s.object->settle(engine, failedStep); });
 }
 
 void FunctionObjectList::summarise(std::ostream& log) const {

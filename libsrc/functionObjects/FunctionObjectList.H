@@ -30,12 +30,15 @@ public:
 
     bool empty() const { return objects_.empty(); }
 
-    // Whether any function object executes at `step` (the loop waits for the step's guards first).
-    bool due(std::int64_t step) const;
+    // Whether a function object that must see a state known to have passed its guards executes at `step` (the loop
+    // waits for the step's guards first; those that run a step behind do not need it).
+    bool dueAfterGuards(std::int64_t step) const;
     // Executes those due at `step`, on the engine's state then.
     void execute(Engine& engine, std::int64_t step, double time);
-    // The end of the run: executes those that have not recorded `step`, the last.
+    // The end of the run: executes those that have not recorded `step`, the last, and settles every record.
     void end(Engine& engine, std::int64_t step, double time);
+    // A step failed its guards (or collapsed): what the objects hold of earlier steps is written, the rest dropped.
+    void settle(Engine& engine, std::int64_t failedStep);
     // A line for the start banner (none without function objects).
     void describe(std::ostream& log) const;
     // A line for the end-of-run summary: each object's wall time in its executions (none without function objects).

@@ -6,14 +6,16 @@
 // below minFluidFraction (default 0.1; no particle within the support gives 0): a probe in the air, or in
 // spray too thin to stand for the fluid, reads NaN, not the value of one stray particle.
 // One file a field, postProcessing/<name>/<startTime>/<field>.dat, as OpenFOAM's probes write: time, step, then a
-// column a probe (U: a column a component and probe). The sums come from the engine (Engine::sample: on the CUDA
-// backend one thread a point on the device, a few numbers a point back).
+// column a probe (U: a column a component and probe). The sums come from the engine (Engine::sampleAhead: the
+// rows of cells around a point spread over the device's threads, a few numbers a point back), a step behind
+// (functionObjects/SampleBehind.H): a step's line is written once the next step has passed its guards.
 #include <algorithm>
 #include <limits>
 #include <memory>
 #include "dictionary/Dictionary.H"
 #include "functionObjects/FunctionObject.H"
 #include "functionObjects/PointList.H"
+#include "functionObjects/SampleBehind.H"
 #include "functionObjects/SeriesFile.H"
 #include "solver/Engine.H"
 
@@ -23,10 +25,10 @@ namespace {
 
 const std::vector<std::string> probeFields = {"p", "U", "rho"};
 
-class Probes : public FunctionObject {
+class Probes : public SampleBehind<Probes> {
 public:
     Probes(const std::string& name, const Dictionary& dict, const RunStart& start)
-        : FunctionObject(name), dim_(start.physics.dimension), points_(readPoints(dict, "probeLocations", dim_)),
+        : SampleBehind(name), dim_(start.physics.dimension), points_(readPoints(dict, "probeLocations", dim_)),
           fields_(dict.wordList("fields")), minFraction_(dict.scalar("minFluidFraction", 0.1)) {
         if (!(minFraction_ > 0)) dict.fail("minFluidFraction", "must be positive (a fraction of the fluid's 1)");
         if (fields_.empty()) dict.fail("fields", "expected at least one of p, U and rho");
@@ -48,8 +50,9 @@ public:
         }
     }
 
-    void execute(Engine& engine, std::int64_t step, double time) override {
-        const std::vector<PointSums> sums = engine.sample(points_);
+    const std::vector<std::array<double, 3>>& samplePoints() const { return points_; }
+    // A step's line from its sums (SampleBehind).
+    void record(const std::vector<PointSums>& sums, std::int64_t step, double time) {
         for (std::size_t f = 0; f < fields_.size(); ++f) {
             std::vector<double> values;
             for (const PointSums& s : sums) {

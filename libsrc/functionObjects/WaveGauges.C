@@ -5,6 +5,7 @@
 #include "dictionary/Dictionary.H"
 #include "functionObjects/FunctionObject.H"
 #include "functionObjects/PointList.H"
+#include "functionObjects/SampleBehind.H"
 #include "functionObjects/SeriesFile.H"
 #include "solver/Engine.H"
 
@@ -28,10 +29,10 @@ double surfaceLevel(const std::vector<double>& fraction, double zTop, double spa
 
 namespace {
 
-class WaveGauges : public FunctionObject {
+class WaveGauges : public SampleBehind<WaveGauges> {
 public:
     WaveGauges(const std::string& name, const Dictionary& dict, const RunStart& start)
-        : FunctionObject(name), physics_(start.physics) {
+        : SampleBehind(name), physics_(start.physics) {
         const int dim = physics_.dimension, vertical = dim - 1;
         const std::vector<std::array<double, 3>> gauges = readPoints(dict, "gaugeLocations", dim - 1);
         zTop_ = dict.scalar("zMax", physics_.domainMax[vertical]);
@@ -59,8 +60,9 @@ public:
         series_ = std::make_unique<SeriesFile>(start, name, description, columns);
     }
 
-    void execute(Engine& engine, std::int64_t step, double time) override {
-        const std::vector<PointSums> sums = engine.sample(points_);
+    const std::vector<std::array<double, 3>>& samplePoints() const { return points_; }
+    // A step's line from its sums (SampleBehind).
+    void record(const std::vector<PointSums>& sums, std::int64_t step, double time) {
         std::vector<double> levels, fraction(samples_);
         for (std::size_t first = 0; first < sums.size(); first += samples_) {
             for (std::size_t s = 0; s < samples_; ++s) fraction[s] = sums[first + s].weight;

@@ -76,6 +76,13 @@ public:
     // fluid is binned by its current positions first (one pass and one sort of it), so any state between steps
     // will do, the state after upload() included; the state itself is left as it was.
     virtual std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) = 0;
+    // sample() a step behind: the sums are computed now and copied to the host without waiting; sampled(slot)
+    // returns them once a later wait for the device has passed the copy (the next step's, or synchronize()). slot:
+    // the caller's own, -1 the first time (the call returns it); a slot keeps its points on the device.
+    virtual int sampleAhead(int slot, const std::vector<std::array<double, 3>>& points) = 0;
+    virtual std::vector<PointSums> sampled(int slot) const = 0;
+    // Waits for everything queued on the device.
+    virtual void synchronize() = 0;
     // The fluid's force and moment about centreOfRotation on each boundary group: [0] the fixed walls and solids,
     // [1 + b] moving body b. Reduced where the particles are (a few numbers per 64 fluid particles come back); any
     // state between steps will do, and it is left as it was.

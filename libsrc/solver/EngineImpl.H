@@ -5,6 +5,7 @@
 // backends run exactly these lines. The host touches particle data only in upload() and download().
 #pragma once
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -292,45 +293,33 @@ public:
     // points' small arrays grow to the largest call and are not counted in deviceBytes (a few kB, the rows' sums up
     // to a few MB); the points are uploaded only when they differ from the last call's.
     std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
-        std::vector<PointSums> result(points.size());
-        if (points.empty()) return result;
-        CellGrid<Real, Dim> grid = grid_;
-        const int* order = nullptr;   // the fluid in cell order
-        const double widen = binning_ == Binning::stepStart ? std::ceil(stepDisplacement_ * double(grid_.invCellSize)) : 3;
-        if (widen <= 2) {
-            grid.reach += static_cast<int>(widen);
-        } else {
-            if (binning_ != Binning::current) binByCurrentPositions();
-            order = order_.data();
-        }
-        constexpr int width = sampleWidth<Dim>;
-        std::vector<Real> xs(std::max(points.size() * Dim, samplePoints_.size()));   // the array never shrinks
-        for (std::size_t k = 0; k < points.size(); ++k)
-            for (int d = 0; d < Dim; ++d) xs[k * Dim + d] = Real(points[k][d]);
-        if (xs != uploadedPoints_) {
-            B::upload(samplePoints_, xs);
-            uploadedPoints_ = xs;
-        }
-        // A point's rows first (sampleRows_), then the rows of each point in order (sampleSums_).
-        const int count = static_cast<int>(points.size()), rows = grid.rowCount();
-        if (sampleRows_.size() < std::size_t(count) * rows * width) sampleRows_.resize(std::size_t(count) * rows * width);
-        if (sampleSums_.size() < std::size_t(count) * width) sampleSums_.resize(std::size_t(count) * width);
-        const Real support = Real(params_.supportRadius());
-        B::forEach(count * rows, SamplePointRow<Real, Dim, typename S::Kernel>{
-                                     view(), grid, cellStart_.data(), order, samplePoints_.data(), sampleRows_.data(), pair_.kernel,
-                                     support * support, Real(params_.mass), Tait<double>(params_.rho0, params_.P0, params_.gamma, params_.chi)});
-        B::forEach(count, SumRows{sampleRows_.data(), sampleSums_.data(), width, rows, count * rows});
+        if (points.empty()) return {};
+        launchSample(points, samplePoints_, uploadedPoints_);
         std::vector<double> sums;
         B::download(sampleSums_, sums);
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            const double* s = sums.data() + k * width;
-            result[k].weight = s[0];
-            result[k].pressure = s[1];
-            result[k].density = s[2];
-            for (int d = 0; d < Dim; ++d) result[k].velocity[d] = s[3 + d];
-        }
-        return result;
+        return unpackSums(sums.data(), points.size());
     }
+
+    // A step behind (a probe's line written after the next step has passed its guards): the same launches, then the
+    // sums copied into the slot's host buffer without a wait; each slot keeps its own points on the device, so two
+    // objects that sample in turn do not upload theirs at every call (an upload waits for the device).
+    int sampleAhead(int slot, const std::vector<std::array<double, 3>>& points) override {
+        if (slot < 0 || slot >= static_cast<int>(aheadSlots_.size())) {
+            slot = static_cast<int>(aheadSlots_.size());
+            aheadSlots_.push_back(std::make_unique<AheadSlot>());
+        }
+        AheadSlot& a = *aheadSlots_[slot];
+        a.count = points.size();
+        if (points.empty()) return slot;
+        launchSample(points, a.points, a.uploaded);
+        B::downloadAsync(sampleSums_, a.count * sampleWidth<Dim>, a.sums);
+        return slot;
+    }
+    std::vector<PointSums> sampled(int slot) const override {
+        const AheadSlot& a = *aheadSlots_.at(slot);
+        return a.count ? unpackSums(a.sums.data(), a.count) : std::vector<PointSums>{};
+    }
+    void synchronize() override { B::synchronize(); }
 
     // ---- Boundary forces (Engine::boundaryForces, solver/BoundaryForces.H) ----------------------------------------
     // The state between steps is made what a rates evaluation would see: each particle's pressure from its current
@@ -386,6 +375,49 @@ private:
         binning_ = Binning::current;
     }
 
+    // The points' sums into sampleSums_ (sampleWidth numbers a point), the points uploaded into pointsOnDevice when
+    // they differ from `uploaded` (what it holds): sample()'s launches.
+    void launchSample(const std::vector<std::array<double, 3>>& points, Array<Real>& pointsOnDevice, std::vector<Real>& uploaded) {
+        CellGrid<Real, Dim> grid = grid_;
+        const int* order = nullptr;   // the fluid in cell order
+        const double widen = binning_ == Binning::stepStart ? std::ceil(stepDisplacement_ * double(grid_.invCellSize)) : 3;
+        if (widen <= 2) {
+            grid.reach += static_cast<int>(widen);
+        } else {
+            if (binning_ != Binning::current) binByCurrentPositions();
+            order = order_.data();
+        }
+        constexpr int width = sampleWidth<Dim>;
+        std::vector<Real> xs(std::max(points.size() * Dim, pointsOnDevice.size()));   // the array never shrinks
+        for (std::size_t k = 0; k < points.size(); ++k)
+            for (int d = 0; d < Dim; ++d) xs[k * Dim + d] = Real(points[k][d]);
+        if (xs != uploaded) {
+            B::upload(pointsOnDevice, xs);
+            uploaded = xs;
+        }
+        // A point's rows first (sampleRows_), then the rows of each point in order (sampleSums_).
+        const int count = static_cast<int>(points.size()), rows = grid.rowCount();
+        if (sampleRows_.size() < std::size_t(count) * rows * width) sampleRows_.resize(std::size_t(count) * rows * width);
+        if (sampleSums_.size() < std::size_t(count) * width) sampleSums_.resize(std::size_t(count) * width);
+        const Real support = Real(params_.supportRadius());
+        B::forEach(count * rows, SamplePointRow<Real, Dim, typename S::Kernel>{
+                                     view(), grid, cellStart_.data(), order, pointsOnDevice.data(), sampleRows_.data(), pair_.kernel,
+                                     support * support, Real(params_.mass), Tait<double>(params_.rho0, params_.P0, params_.gamma, params_.chi)});
+        B::forEach(count, SumRows{sampleRows_.data(), sampleSums_.data(), width, rows, count * rows});
+    }
+    static std::vector<PointSums> unpackSums(const double* sums, std::size_t count) {
+        constexpr int width = sampleWidth<Dim>;
+        std::vector<PointSums> result(count);
+        for (std::size_t k = 0; k < count; ++k) {
+            const double* s = sums + k * width;
+            result[k].weight = s[0];
+            result[k].pressure = s[1];
+            result[k].density = s[2];
+            for (int d = 0; d < Dim; ++d) result[k].velocity[d] = s[3 + d];
+        }
+        return result;
+    }
+
     // What the cell arrays bin between steps (sample()): the step's sort (each particle since moved by at most
     // stepDisplacement_), the current positions through order_, or nothing sample() can use.
     enum class Binning { none, stepStart, current };
@@ -394,6 +426,13 @@ private:
     std::vector<Real> uploadedPoints_;   // what samplePoints_ holds
     Array<Real> samplePoints_;
     Array<double> sampleRows_, sampleSums_, forceRows_, forceSums_;
+    struct AheadSlot {   // sampleAhead's: the caller's points on the device, and its last sums on the host
+        Array<Real> points;
+        std::vector<Real> uploaded;
+        typename B::template HostBuffer<double> sums;
+        std::size_t count = 0;
+    };
+    std::vector<std::unique_ptr<AheadSlot>> aheadSlots_;
 
 public:
     // ---- end of sampling and boundary forces -------------------------------------------------------------------

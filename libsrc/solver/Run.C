@@ -214,8 +214,9 @@ int runSolve(const SolveOptions& o) {
         const bool collapsed = !guard && !landing && last.deltaT < control.timeStep.minDeltaTFraction * firstDeltaT;
         const int signal = stopSignal;
         // What is written, recorded by a function object or sent to the other ranks, must have passed its guards:
-        // wait for them (a function object executes only after a step whose guards are known to have passed).
-        if (!guard && (landing || signal || o.parallel || functions.due(startStep + steps))) guard = engine->guard();
+        // wait for them (a function object executes only after a step whose guards are known to have passed, or,
+        // sampling a step behind, writes a step's record once the next step has passed them).
+        if (!guard && (landing || signal || o.parallel || functions.dueAfterGuards(startStep + steps))) guard = engine->guard();
         stepSeconds += stepWatch.seconds();
         // Every rank must take the same branch below: the guard, a signal and the master's progress
         // clock are combined over the ranks (dt, and with it `collapsed`, is already the same on all).
@@ -230,6 +231,7 @@ int runSolve(const SolveOptions& o) {
                                 std::to_string(firstDeltaT) + " (max|a| = " + std::to_string(last.maxAcceleration) +
                                 ", max(c+|u|) = " + std::to_string(last.maxSignal) + ")"
                           : diagnoseGuard(state, params, control.densityBand, engine->particlesBehindWalls());
+            functions.settle(*engine, startStep + steps);   // the failed (or undone) step's records go
             engine->restorePreviousStep();
             partition->owned(*engine, state);
             writer.wait();   // the last good state may have the name of the time directory in flight

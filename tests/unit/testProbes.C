@@ -4,11 +4,13 @@
 // uninterrupted run's; sphProbes on a written time gives sphSolve's line of that step; bad entries are named by
 // file and line.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include "FunctionObjectSupport.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
+#include "caseio/TimeDirectories.H"
 #include "functionObjects/WaveGauges.H"
 #include "solver/Engine.H"
 
@@ -257,4 +259,38 @@ TEST(Probes, BadLocationsAndUnknownFieldsAreRejectedNamingTheFileAndLine) {
                    {control + ":" + std::to_string(lineOf(control, "((0.1 0.2))")) + ":", "gaugeLocations", "(1 number)"});
     EXPECT_FALSE(fs::exists(dir.path + "/postProcessing"));
     EXPECT_EQ(resultsDigest(dir.path), before);
+}
+
+// Probes and gauges run a step behind (functionObjects/SampleBehind.H): the line of a step is written once the next
+// step has passed its guards. A run that fails them (the water falls up out of the domain, as Guards'
+// ParticleLeavingTheDomain...) keeps a line for every good step, up to the last good state it writes, and none
+// for the failed one; a run to its end keeps its last step's line.
+TEST(Probes, AFailedStepLeavesNoLineAndEveryGoodStepItsOwn) {
+    TempDir dir("probesGuard");
+    makeTank(dir.path);
+    setEntry(dir.path + "/system/controlDict", "endTime", "1");
+    setEntry(dir.path + "/constant/fluidProperties", "gravity", "(0 9.81)");
+    addFunctions(dir.path, {{"p1", probes(tankProbes)}, {"g1", gauges(tankGauges)}});
+    const RunResult r = runApp("sphSolve", "-case " + dir.path);
+    ASSERT_EQ(r.exitCode, 3) << r.output;
+    std::vector<double> times;
+    for (const auto& e : fs::directory_iterator(dir.path))
+        if (e.is_directory() && fs::exists(e.path() / sph::stateFileName)) times.push_back(std::stod(e.path().filename().string()));
+    std::sort(times.begin(), times.end());
+    const sph::CaseState last = sph::readStateFile(dir.path + "/" + sph::timeName(times.back()) + "/" + sph::stateFileName);
+    ASSERT_GT(last.step, 10);
+    for (const std::string& file : tankSeries(dir.path, "0")) {
+        const Series s = readSeries(file);
+        ASSERT_EQ(s.rows.size(), std::size_t(last.step) + 1) << file;   // steps 0 .. the last good one
+        for (std::size_t i = 0; i < s.rows.size(); ++i) EXPECT_EQ(s.rows[i][1], double(i)) << file;
+        EXPECT_NEAR(s.rows.back()[0], last.time, 1e-12) << file;
+    }
+    TempDir whole("probesEnd");
+    makeTank(whole.path);
+    addFunctions(whole.path, {{"p1", probes(tankProbes)}});
+    const long steps = stepsTaken(solve(whole.path));
+    const Series s = readSeries(seriesPath(whole.path, "p1", "0", "p"));
+    ASSERT_EQ(s.rows.size(), std::size_t(steps) + 1);
+    EXPECT_EQ(s.rows.back()[1], double(steps));
+    EXPECT_NEAR(s.rows.back()[0], 0.1, 1e-12);
 }
