@@ -35,7 +35,8 @@ public:
     // Its name in the functions dictionary (also the name of its postProcessing folder).
     const std::string& name() const { return name_; }
     // Records the state the engine holds at `step` (counted from the case's start, so a restart goes on
-    // counting) and `time`. Called only on a state that passed its guards.
+    // counting) and `time`. Called only on a state that passed its guards, except for an object that runs a step
+    // behind (below), which is called before they are known and keeps the step's record until they are.
     virtual void execute(Engine& engine, std::int64_t step, double time) = 0;
     // An object that may run a step behind (sampling: Engine::sampleAhead) says so; sphSolve's loop then does not
     // wait for a step's guards before executing it, and the object writes a step's record only once a later step

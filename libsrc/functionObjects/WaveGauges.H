@@ -2,7 +2,7 @@
 //     functions { gauges { type waveGauges; executeInterval 1; gaugeLocations ((1.0) (2.0)); zMin 0; zMax 0.5; } }
 // a location a line's horizontal position, (x) in 2D, (x y) in 3D; the vertical is y in 2D and z in 3D, and zMin,
 // zMax (default: the domain's) bound the line. The fluid fraction sum_j W_j V_j (V_j = m / rho_j; about 1 inside the
-// fluid, 1/2 on its surface, 0 beyond a support from it: Engine::sample) is sampled down the line every dp/4, and the
+// fluid, 1/2 on its surface, 0 beyond a support from it: Engine::sampleAhead) is sampled down the line every dp/4, and the
 // elevation is surfaceLevel's. One file, postProcessing/<name>/<startTime>/<name>.dat: time, step, a column a gauge
 // (the surface's height, NaN where the line holds no fluid).
 #pragma once

@@ -72,13 +72,11 @@ public:
     virtual int guard() = 0;
     virtual FieldExtremes extremes() = 0;
     // The kernel sums at these points ((x y) or (x y z); a point without fluid within a support has zero sums),
-    // computed where the particles are: the points go to the device and a few numbers a point come back. The
-    // fluid is binned by its current positions first (one pass and one sort of it), so any state between steps
-    // will do, the state after upload() included; the state itself is left as it was.
-    virtual std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) = 0;
-    // sample() a step behind: the sums are computed now and copied to the host without waiting; sampled(slot)
-    // returns them once a later wait for the device has passed the copy (the next step's, or synchronize()). slot:
-    // the caller's own, -1 the first time (the call returns it); a slot keeps its points on the device.
+    // computed where the particles are, a step behind: sampleAhead queues them now and copies them to the host
+    // without waiting; sampled(slot) returns them once a later wait for the device has passed the copy (the next
+    // step's, or synchronize()). slot: the caller's own, -1 the first time (the call returns it); a slot keeps its
+    // points on the device. Any state between steps will do, the state after upload() included; the state itself
+    // is left as it was.
     virtual int sampleAhead(int slot, const std::vector<std::array<double, 3>>& points) = 0;
     virtual std::vector<PointSums> sampled(int slot) const = 0;
     // Waits for everything queued on the device.

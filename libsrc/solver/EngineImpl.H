@@ -281,28 +281,19 @@ public:
         return e;
     }
 
-    // ---- Sampling at points (Engine::sample, solver/Sampling.H) ----------------------------------------------
+    // ---- Sampling at points (Engine::sampleAhead, solver/Sampling.H) -----------------------------------------
     // Right after a step the cell arrays still bin the fluid as the step's sort left it, in cell order by the
     // step's start positions: the points search that binning as many cells wider as a particle can have moved
     // since (one at the tutorials' CFL numbers), and the call is two launches (a point's rows of cells, then their
-    // sums: solver/Sampling.H) and one wait for the device. Otherwise
-    // (after an upload, a failed step, or a displacement of more than two cells) the fluid is first binned by its
-    // current positions into cell_, order_, cellStart_ and the sort's scratch, which nothing reads between steps
-    // and the next sort rewrites from the same positions. Either way a run that samples is bit for bit the run that
-    // does not (test), and the sums are the same to rounding (the order they are added in differs; test). The
-    // points' small arrays grow to the largest call and are not counted in deviceBytes (a few kB, the rows' sums up
-    // to a few MB); the points are uploaded only when they differ from the last call's.
-    std::vector<PointSums> sample(const std::vector<std::array<double, 3>>& points) override {
-        if (points.empty()) return {};
-        launchSample(points, samplePoints_, uploadedPoints_);
-        std::vector<double> sums;
-        B::download(sampleSums_, sums);
-        return unpackSums(sums.data(), points.size());
-    }
-
-    // A step behind (a probe's line written after the next step has passed its guards): the same launches, then the
-    // sums copied into the slot's host buffer without a wait; each slot keeps its own points on the device, so two
-    // objects that sample in turn do not upload theirs at every call (an upload waits for the device).
+    // sums: solver/Sampling.H) and a copy of the sums into the slot's host buffer, without a wait (a probe's line
+    // is written after the next step has passed its guards). Otherwise (after an upload, a failed step, or a
+    // displacement of more than two cells) the fluid is first binned by its current positions into cell_, order_,
+    // cellStart_ and the sort's scratch, which nothing reads between steps and the next sort rewrites from the same
+    // positions. Either way a run that samples is bit for bit the run that does not (test), and the sums are the
+    // same to rounding (the order they are added in differs; test). Each slot keeps its own points on the device,
+    // uploaded only when they differ from its last call's, so two objects that sample in turn do not upload theirs
+    // at every call (an upload waits for the device). The small arrays grow to the largest call and are not counted
+    // in deviceBytes (a few kB, the rows' sums up to a few MB).
     int sampleAhead(int slot, const std::vector<std::array<double, 3>>& points) override {
         if (slot < 0 || slot >= static_cast<int>(aheadSlots_.size())) {
             slot = static_cast<int>(aheadSlots_.size());
@@ -324,7 +315,7 @@ public:
     // ---- Boundary forces (Engine::boundaryForces, solver/BoundaryForces.H) ----------------------------------------
     // The state between steps is made what a rates evaluation would see: each particle's pressure from its current
     // density (the corrector leaves the midpoint's), and for a boundary kind that carries pressure the wall state
-    // extrapolated from the fluid as it is now, through the binning of its current positions (as sample()). The
+    // extrapolated from the fluid as it is now, through the binning of its current positions (as sampleAhead). The
     // next step's sort and extrapolation rewrite all of it from the same state, so the run is unchanged.
     // Cost a call: one pass, and with dummy walls one binning of the fluid and the wall extrapolation; then one pass
     // over the fluid's boundary neighbours (two with a viscosity: the pressure part apart), a thread a particle, its
@@ -376,7 +367,7 @@ private:
     }
 
     // The points' sums into sampleSums_ (sampleWidth numbers a point), the points uploaded into pointsOnDevice when
-    // they differ from `uploaded` (what it holds): sample()'s launches.
+    // they differ from `uploaded` (what it holds): sampleAhead's launches.
     void launchSample(const std::vector<std::array<double, 3>>& points, Array<Real>& pointsOnDevice, std::vector<Real>& uploaded) {
         CellGrid<Real, Dim> grid = grid_;
         const int* order = nullptr;   // the fluid in cell order
@@ -418,13 +409,11 @@ private:
         return result;
     }
 
-    // What the cell arrays bin between steps (sample()): the step's sort (each particle since moved by at most
-    // stepDisplacement_), the current positions through order_, or nothing sample() can use.
+    // What the cell arrays bin between steps (sampleAhead): the step's sort (each particle since moved by at most
+    // stepDisplacement_), the current positions through order_, or nothing sampleAhead can use.
     enum class Binning { none, stepStart, current };
     Binning binning_ = Binning::none;
     double stepDisplacement_ = 0;
-    std::vector<Real> uploadedPoints_;   // what samplePoints_ holds
-    Array<Real> samplePoints_;
     Array<double> sampleRows_, sampleSums_, forceRows_, forceSums_;
     struct AheadSlot {   // sampleAhead's: the caller's points on the device, and its last sums on the host
         Array<Real> points;

@@ -6,7 +6,7 @@
 // and the same weights times p_j (from rho_j by the equation of state, in double, as the written fields are),
 // rho_j and u_j. The sums are in double whatever the run's precision (a few hundred points: the cost is nil).
 // The grid's cells bin the particles by their current positions, or by where they were at the step's sort with the
-// grid's reach widened by as many cells as they can have moved since (EngineImpl::sample).
+// grid's reach widened by as many cells as they can have moved since (EngineImpl::sampleAhead).
 // A work item sums one row of cells around one point (CellGrid::rowRange), and SumRows (solver/PartialSums.H) adds
 // a point's rows in order: a thread a point would loop over all its candidates (about 750 for a 3D probe) at the
 // latency of its loads, and a run sampling four probes every step would wait for that loop every step.

@@ -21,6 +21,13 @@ namespace {
 
 const double dp = 0.02, depth = 0.2, g = 9.81, rho0 = 1000;   // makeTank's
 
+// The engine's sums at the points, waited for (Engine::sampleAhead, then sampled after the wait).
+std::vector<sph::PointSums> sampleNow(sph::Engine& engine, const std::vector<std::array<double, 3>>& points) {
+    const int slot = engine.sampleAhead(-1, points);
+    engine.synchronize();
+    return engine.sampled(slot);
+}
+
 std::string probes(const std::string& locations, int interval = 1, const std::string& fields = "(p U rho)") {
     return "        type probes;\n        executeInterval " + std::to_string(interval) + ";\n        fields " + fields +
            ";\n        probeLocations " + locations + ";\n";
@@ -115,7 +122,7 @@ TEST(Probes, OneDropIsNotTheSurfaceAndSamplingLeavesTheStateAsItWas) {
     const double spacing = dp / 4, zTop = 0.5;
     std::vector<std::array<double, 3>> points = {{0.2, 0.35, 0}, {1e30, -1e30, 0}, {NAN, 0.1, 0}};
     for (double z = zTop; z > 0; z -= spacing) points.push_back({0.2, z, 0});
-    const std::vector<sph::PointSums> sums = engine->sample(points);
+    const std::vector<sph::PointSums> sums = sampleNow(*engine, points);
     EXPECT_GT(sums[0].weight, 0.2);
     EXPECT_LT(sums[0].weight, 0.5);
     EXPECT_EQ(sums[1].weight, 0.0);
@@ -140,7 +147,7 @@ TEST(Probes, OneDropIsNotTheSurfaceAndSamplingLeavesTheStateAsItWas) {
 }
 
 // Right after a step the engine samples through the step's own binning, widened by the cells a particle can have
-// moved since (EngineImpl::sample); a fresh engine loaded with the same state bins it anew. Both must find the same
+// moved since (EngineImpl::sampleAhead); a fresh engine loaded with the same state bins it anew. Both must find the same
 // particles: the sums agree to rounding at points all over a fast-moving fluid (a particle missed at the support's
 // edge is 1e-6 of the weight or more at this motion; without the widening dozens of points fail).
 TEST(Probes, SamplingAfterAStepEqualsSamplingTheStateBinnedAfresh) {
@@ -160,12 +167,12 @@ TEST(Probes, SamplingAfterAStepEqualsSamplingTheStateBinnedAfresh) {
     std::vector<std::array<double, 3>> points;
     for (double x = 0.01; x < 0.4; x += dp / 3)
         for (double z = 0.005; z < depth + 2 * dp; z += dp / 3) points.push_back({x, z, 0});
-    const std::vector<sph::PointSums> afterStep = stepped->sample(points);
+    const std::vector<sph::PointSums> afterStep = sampleNow(*stepped, points);
     sph::CaseState now;
     stepped->download(now);
     const std::unique_ptr<sph::Engine> fresh = sph::makeHostEngine(8, params);
     fresh->upload(now);
-    const std::vector<sph::PointSums> binned = fresh->sample(points);
+    const std::vector<sph::PointSums> binned = sampleNow(*fresh, points);
     ASSERT_EQ(afterStep.size(), binned.size());
     int inFluid = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
