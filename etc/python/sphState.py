@@ -11,7 +11,8 @@ import dataclasses, os, struct
 import numpy as np
 
 fileName = "particles.bin"
-formatVersion = 2  # StateFile.C's formatVersion: positions always double, velocity and density in the run's precision
+formatVersion = 3  # StateFile.C's formatVersion: positions always double, velocity and density in the run's precision, solid depths
+depthlessVersion = 2  # the version before the solid depths, still read (every depth 0)
 
 # StateFile.C's struct Header (no padding): magic, version, dimension, precision bytes, bodies, fluid and
 # solid counts, time, previous time step, step, payload bytes, checksum.
@@ -40,6 +41,7 @@ class State:
     solidNormal: np.ndarray      # (solid, dimension) float64, unit normals into the fluid
     solidBody: np.ndarray        # (solid,) int32: -1 fixed wall, b >= 0 moving body b
     solidId: np.ndarray          # (solid,) int32
+    solidDepth: np.ndarray       # (solid,) float64, depth behind the surface along the normal (0 in version 2)
     bodyHeight: np.ndarray       # (bodies,) float64, each moving body's current height
 
 
@@ -64,11 +66,11 @@ def read(path):
     if len(raw) < _header.size or raw[:len(_magic)] != _magic:
         fail("not a particle file (bad or missing header)")
     _, version, dim, prec, bodies, fluid, solid, time, previousDeltaT, step, payloadBytes, checksum = _header.unpack_from(raw)
-    if version != formatVersion:
-        fail("particle file format version %d; this reader reads version %d" % (version, formatVersion))
+    if version not in (depthlessVersion, formatVersion):
+        fail("particle file format version %d; this reader reads versions %d and %d" % (version, depthlessVersion, formatVersion))
     if dim not in (2, 3) or prec not in (4, 8):
         fail("corrupt particle file header (dimension %d, precision %d bytes)" % (dim, prec))
-    if payloadBytes != fluid * (dim * 8 + dim * prec + prec + 4) + solid * (2 * dim * 8 + 8) + bodies * 8:
+    if payloadBytes != fluid * (dim * 8 + dim * prec + prec + 4) + solid * (2 * dim * 8 + 8 + (8 if version > depthlessVersion else 0)) + bodies * 8:
         fail("corrupt particle file header (payload size does not match the counts)")
     payload = memoryview(raw)[_header.size:_header.size + payloadBytes]
     if len(payload) != payloadBytes:
@@ -90,7 +92,9 @@ def read(path):
                  position=vectors("<f8", fluid), velocity=vectors(real, fluid), density=take(real, fluid, np.float64),
                  fluidId=take("<i4", fluid, np.int32), solidPosition=vectors("<f8", solid),
                  solidNormal=vectors("<f8", solid), solidBody=take("<i4", solid, np.int32),
-                 solidId=take("<i4", solid, np.int32), bodyHeight=take("<f8", bodies, np.float64))
+                 solidId=take("<i4", solid, np.int32),
+                 solidDepth=take("<f8", solid, np.float64) if version > depthlessVersion else np.zeros(solid),
+                 bodyHeight=take("<f8", bodies, np.float64))
 
 
 def timeDirectories(caseDir):

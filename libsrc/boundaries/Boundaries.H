@@ -8,12 +8,13 @@
 // others nothing.
 #pragma once
 #include "boundaries/DummyWall.H"
+#include "boundaries/MdbcWall.H"
 #include "boundaries/RepulsiveWall.H"
 #include "core/TypeList.H"
 
 namespace sph {
 
 template <class Real, int Dim>
-using Boundaries = TypeList<RepulsiveWall<Real, Dim>, DummyWall<Real, Dim>>;
+using Boundaries = TypeList<RepulsiveWall<Real, Dim>, DummyWall<Real, Dim>, MdbcWall<Real, Dim>>;
 
 } // namespace sph

@@ -18,9 +18,8 @@
 // thin film at an impact, water squeezed under a body that stops 1 dp above the floor: the extrapolated pressure
 // lags the push, and past the first layer that layer pushes it further in) meets a backstop, a push along the
 // normal that grows with the depth past the surface (in interact); in front of the surface there is none.
-// Chosen over mDBC (English et al. 2022) because its extrapolation is a Shepard sum at the wall particle itself:
-// mDBC needs a ghost node mirrored into the fluid per wall particle (stored geometry) and a first-order
-// corrected interpolation there (a (Dim+1)^2 matrix inverted per wall particle per evaluation); NOTES.
+// mDBC (English et al. 2022; MdbcWall.H) shares these particles and this pair and extrapolates from a ghost node
+// mirrored into the fluid instead, by a first-order corrected interpolation; the two are compared in NOTES.
 // sphSchemes: `boundary dummy; dummyCoeffs { slip noSlip|freeSlip|partialSlip; valueFraction 0.5; backstop 1; }`
 // (free slip by default: the tutorials' viscosity is the artificial one, an inviscid model; backstop 0 turns the
 // backstop off). partialSlip blends the two velocities, valueFraction times the no-slip one and the rest the
@@ -38,6 +37,27 @@
 
 namespace sph {
 
+// Calls visit(xRho, uP, r, r2) for each fluid particle within the support of the point x (r = x - its position, r2
+// = |r|^2 < support2), share `part` of `parts` of the candidates (backends' forEachSplit): a wall extrapolation's
+// loop. order: null in a step (the fluid in cell order), else the binning of the current positions, whose sorted
+// position s holds particle order[s] (EngineImpl::boundaryForces).
+template <class Real, int Dim, class Visit>
+SPH_HD SPH_INLINE void forEachFluidWithin(const FluidView<Real, Dim>& f, const CellGrid<Real, Dim>& grid, const int* cellStart,
+                                          const int* order, const Vec<Real, Dim>& x, Real support2, int part, int parts,
+                                          const Visit& visit) {
+    int c[Dim];
+    grid.coords(x, c);
+    grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
+        for (int sorted = begin + part; sorted < end; sorted += parts) {
+            const int j = order ? order[sorted] : sorted;
+            const Packed4<Real> xRho = loadRecord(f.xRho, j);
+            const Vec<Real, Dim> r = x - vectorPart<Real, Dim>(xRho);
+            const Real r2 = dot(r, r);
+            if (r2 < support2) visit(xRho, loadRecord(f.uP, j), r, r2);
+        }
+    });
+}
+
 template <class Real, int Dim>
 struct DummyWall {
     static constexpr const char* name = "dummy";
@@ -46,6 +66,7 @@ struct DummyWall {
     // The engine keeps each wall particle's extrapolated state (SolidView's wall arrays) and runs Extrapolation
     // before each evaluation of the rates.
     static constexpr bool carriesPressure = true;
+    static constexpr bool ghostNodes = false;   // extrapolated at the wall particle itself (MdbcWall.H: at its mirror)
 
     Real noSlipShare;   // of the wall velocity: 0 free slip, 1 no slip (partialSlip's valueFraction)
     Real support2;
@@ -66,8 +87,11 @@ struct DummyWall {
           halfSpacing(Real(0.5 * p.dp)), twiceBackground(Real(2 * p.chi)),
           lateral2(Real(0.25 * Dim * p.dp * p.dp)), inverseSpacing(Real(1 / p.dp)),
           backstop(Real(p.boundaryCoeffs.number("backstop", 1) / (p.dp * p.dp))) {}
-    static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) {
-        coeffs.checkKeys({"slip", "valueFraction", "backstop"});
+    static void read(const Dictionary& coeffs, const PhysicsParameters&, Coefficients& c) { readWall(coeffs, c, {}); }
+    // The keywords of every wall whose particles carry pressure (MdbcWall.H adds its own as `more`).
+    static void readWall(const Dictionary& coeffs, Coefficients& c, std::vector<std::string> more) {
+        more.insert(more.end(), {"slip", "valueFraction", "backstop"});
+        coeffs.checkKeys(more);
         if (coeffs.found("slip")) c.words["slip"] = coeffs.word("slip", {"noSlip", "freeSlip", "partialSlip"});
         const bool partial = c.word("slip", "freeSlip") == "partialSlip";
         if (partial && !coeffs.found("valueFraction"))
@@ -88,6 +112,24 @@ struct DummyWall {
 
     SPH_HD SPH_INLINE Real depthFactor(const Vec<Real, Dim>&) const { return Real(0); }
 
+    // Wall particle k's state from its extrapolated pressure p (held at the background, below which a wall would
+    // pull) and the fluid's velocity uf around it (meaningful only withFluid), in a group moving at groupVelocity.
+    SPH_HD SPH_INLINE void storeState(const SolidView<Real, Dim>& s, int k, const Tait<Real>& eos, Real p, bool withFluid,
+                                      const Vec<Real, Dim>& uf, const Vec<Real, Dim>& groupVelocity) const {
+        Vec<Real, Dim> u = groupVelocity;
+        if (withFluid) {
+            const Vec<Real, Dim> n = load<Real, Dim>(s.normal, k);
+            const Vec<Real, Dim> noSlip = Real(2) * groupVelocity - uf, freeSlip = uf - (Real(2) * dot(uf - groupVelocity, n)) * n;
+            u = noSlipShare * noSlip + (Real(1) - noSlipShare) * freeSlip;
+        }
+        p = withFluid ? mmax(p, eos.chi) : eos.chi;
+        const Real rho = eos.density(p);
+        s.wallRho[k] = rho;
+        s.wallP[k] = p;
+        s.wallC[k] = eos.soundSpeed(rho);
+        store<Real, Dim>(s.wallU, k, u);
+    }
+
     // The wall particle k's state, from its fluid neighbours, with the group's (the fixed walls', or one body's)
     // displacement, velocity and acceleration. A split step (backends' forEachSplit): wall particle first + index's
     // sums over share `part` of `parts` of its candidates (every parts-th of each range), then its state from the
@@ -104,9 +146,7 @@ struct DummyWall {
         Kernel kernel;
         Tait<Real> eos;
         DummyWall wall;
-        // Null in a step (the fluid is in cell order); between steps the binning of the current positions, whose
-        // sorted position s holds particle order[s] (EngineImpl::boundaryForces).
-        const int* order = nullptr;
+        const int* order = nullptr;   // forEachFluidWithin's
 
         struct Partial {
             Real sumW = Real(0), sumPW = Real(0);
@@ -122,41 +162,22 @@ struct DummyWall {
         SPH_HD Partial partial(int index, int part, int parts) const {
             const Vec<Real, Dim> xw = load<Real, Dim>(s.x, first + index) + group.displacement;
             Partial sum;
-            int c[Dim];
-            grid.coords(xw, c);
-            grid.forNeighbourRanges(c, cellStart, [&](int begin, int end) {
-                for (int sorted = begin + part; sorted < end; sorted += parts) {
-                    const int j = order ? order[sorted] : sorted;
-                    const Packed4<Real> xRho = loadRecord(f.xRho, j);
-                    const Vec<Real, Dim> r = xw - vectorPart<Real, Dim>(xRho);
-                    const Real r2 = dot(r, r);
-                    if (r2 >= wall.support2) continue;
-                    const Real W = kernel.value(msqrt(r2));
-                    const Packed4<Real> uP = loadRecord(f.uP, j);
-                    sum.sumW += W;
-                    sum.sumPW += uP.v[3] * W;
-                    sum.sumRhoRW += (xRho.v[3] * W) * r;
-                    sum.sumUW += W * vectorPart<Real, Dim>(uP);
-                }
+            forEachFluidWithin(f, grid, cellStart, order, xw, wall.support2, part, parts,
+                               [&](const Packed4<Real>& xRho, const Packed4<Real>& uP, const Vec<Real, Dim>& r, Real r2) {
+                const Real W = kernel.value(msqrt(r2));
+                sum.sumW += W;
+                sum.sumPW += uP.v[3] * W;
+                sum.sumRhoRW += (xRho.v[3] * W) * r;
+                sum.sumUW += W * vectorPart<Real, Dim>(uP);
             });
             return sum;
         }
 
         SPH_HD void finish(int index, const Partial& sum) const {
-            const int k = first + index;
-            Real p = eos.chi;
-            Vec<Real, Dim> u = group.velocity;
-            if (sum.sumW > Real(0)) {
-                p = mmax((sum.sumPW + dot(gravity, sum.sumRhoRW)) / sum.sumW, eos.chi);
-                const Vec<Real, Dim> uf = (Real(1) / sum.sumW) * sum.sumUW, n = load<Real, Dim>(s.normal, k);
-                const Vec<Real, Dim> noSlip = Real(2) * group.velocity - uf, freeSlip = uf - (Real(2) * dot(uf - group.velocity, n)) * n;
-                u = wall.noSlipShare * noSlip + (Real(1) - wall.noSlipShare) * freeSlip;
-            }
-            const Real rho = eos.density(p);
-            s.wallRho[k] = rho;
-            s.wallP[k] = p;
-            s.wallC[k] = eos.soundSpeed(rho);
-            store<Real, Dim>(s.wallU, k, u);
+            const bool withFluid = sum.sumW > Real(0);
+            const Real inverse = withFluid ? Real(1) / sum.sumW : Real(0);
+            const Real p = withFluid ? (sum.sumPW + dot(gravity, sum.sumRhoRW)) / sum.sumW : eos.chi;
+            wall.storeState(s, first + index, eos, p, withFluid, inverse * sum.sumUW, group.velocity);
         }
     };
 

@@ -50,6 +50,7 @@ struct RepulsiveWall {
     static constexpr const char* coeffsName = "repulsiveCoeffs";
     static constexpr bool coeffsRequired = false;
     static constexpr bool carriesPressure = false;   // no wall state to extrapolate (DummyWall.H)
+    static constexpr bool ghostNodes = false;   // nor depths (MdbcWall.H)
 
     Real A;
     Real invTwoH;

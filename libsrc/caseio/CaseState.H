@@ -23,6 +23,10 @@ struct CaseState {
     std::vector<double> solidPosition[3], solidNormal[3];
     std::vector<int> solidBody;
     std::vector<int> solidId;
+    // How far each solid particle lies behind the surface it stands for, along its normal (0 on the surface: a
+    // repulsive wall's one layer); a boundary kind with ghost nodes (boundaries/MdbcWall.H) mirrors the particle
+    // through the surface there, to x + 2 depth n. Empty in a state made by hand: no particle has depth.
+    std::vector<double> solidDepth;
 
     // Per moving body: its current height Y (see BodyMotion).
     std::vector<double> bodyHeight;

@@ -14,8 +14,9 @@ namespace {
 // (tests/unit/testStateReader.C fails while the two disagree).
 constexpr char magic[8] = {'S', 'P', 'H', 'S', 'T', 'A', 'T', 'E'};
 // Version 2: positions are always double (a float run's positions carry their rounding remainders,
-// integrators/RungeKutta2.H); velocity and density in the run's precision.
-constexpr std::uint32_t formatVersion = 2;
+// integrators/RungeKutta2.H); velocity and density in the run's precision. Version 3 adds each solid particle's
+// depth behind its surface (CaseState::solidDepth); a version 2 file reads with every depth 0.
+constexpr std::uint32_t formatVersion = 3, depthlessVersion = 2;
 
 struct Header {
     char magic[8];
@@ -109,9 +110,11 @@ private:
 };
 
 // What writeStateFile puts after the header: fluid positions (double), velocity and density (the run's
-// precision) and ids; solid positions and normals (double), body index and id; the bodies' heights.
-std::uint64_t payloadSize(std::uint64_t dim, std::uint64_t prec, std::uint64_t fluid, std::uint64_t solid, std::uint64_t bodies) {
-    return fluid * (dim * 8 + dim * prec + prec + 4) + solid * (2 * dim * 8 + 8) + bodies * 8;
+// precision) and ids; solid positions and normals (double), body index and id, depth (double, from version 3); the
+// bodies' heights.
+std::uint64_t payloadSize(std::uint64_t dim, std::uint64_t prec, std::uint64_t fluid, std::uint64_t solid, std::uint64_t bodies,
+                          std::uint32_t version = formatVersion) {
+    return fluid * (dim * 8 + dim * prec + prec + 4) + solid * (2 * dim * 8 + 8 + (version > depthlessVersion ? 8 : 0)) + bodies * 8;
 }
 
 } // namespace
@@ -149,6 +152,7 @@ void writeStateFile(const std::string& path, const CaseState& s) {
     for (int d = 0; d < dim; ++d) p.put(s.solidNormal[d]);
     p.put(s.solidBody);
     p.put(s.solidId);
+    p.put(s.solidDepth.empty() ? std::vector<double>(s.solidCount(), 0.0) : s.solidDepth);
     p.put(s.bodyHeight);
     if (p.bytes != h.payloadBytes)
         throw FatalError(where(path, 0) + "particle arrays of unequal lengths (" + std::to_string(p.bytes) + " bytes, " +
@@ -167,14 +171,14 @@ CaseState readStateFile(const std::string& path) {
     in.read(reinterpret_cast<char*>(&h), sizeof h);
     if (!in || std::memcmp(h.magic, magic, sizeof magic) != 0)
         throw FatalError(where(path, 0) + "not a particle file (bad or missing header)");
-    if (h.version != formatVersion)
+    if (h.version != formatVersion && h.version != depthlessVersion)
         throw FatalError(where(path, 0) + "particle file format version " + std::to_string(h.version) +
-                         "; this build reads version " + std::to_string(formatVersion));
+                         "; this build reads versions " + std::to_string(depthlessVersion) + " and " + std::to_string(formatVersion));
     if ((h.dimension != 2 && h.dimension != 3) || (h.precisionBytes != 4 && h.precisionBytes != 8))
         throw FatalError(where(path, 0) + "corrupt particle file header (dimension " + std::to_string(h.dimension) +
                          ", precision " + std::to_string(h.precisionBytes) + " bytes)");
     const std::uint64_t dim = h.dimension, prec = h.precisionBytes;
-    if (h.payloadBytes != payloadSize(dim, prec, h.fluid, h.solid, h.bodies))
+    if (h.payloadBytes != payloadSize(dim, prec, h.fluid, h.solid, h.bodies, h.version))
         throw FatalError(where(path, 0) + "corrupt particle file header (payload size does not match the counts)");
     CaseState s;
     s.dimension = h.dimension;
@@ -191,6 +195,7 @@ CaseState readStateFile(const std::string& path) {
     for (std::uint64_t d = 0; d < dim; ++d) s.solidNormal[d] = r.get<double>(h.solid);
     s.solidBody = r.get<int>(h.solid);
     s.solidId = r.get<int>(h.solid);
+    s.solidDepth = h.version > depthlessVersion ? r.get<double>(h.solid) : std::vector<double>(h.solid, 0.0);
     s.bodyHeight = r.get<double>(h.bodies);
     if (r.checksum != h.checksum) throw FatalError(where(path, 0) + "particle file is corrupt (checksum mismatch)");
     return s;

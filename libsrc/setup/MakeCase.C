@@ -119,17 +119,48 @@ std::vector<std::unique_ptr<Shape>> layerShapes(const Shape& shape, const WallLa
     return out;
 }
 
-// A shape's boundary particles, in its layers, appended to the solid particles (body -1: a fixed wall or solid).
+// How far a layer particle at q.x, `offset` behind the shape's surface, lies from that surface along its normal:
+// where the ray x + t n crosses the surface (enters a wall's shape, leaves a solid's), by bisection on contains. A
+// face gives offset, a box's edge or corner (the summed normal) offset sqrt(2) or sqrt(3), so that x + 2 depth n
+// mirrors the particle through the face, edge or corner (boundaries/MdbcWall.H's ghost node). A ray that does not
+// cross within sqrt(3) offset (a normal of a sampled mesh off the nearest face) keeps offset.
+double depthBehind(const Shape& shape, const BoundaryParticle& q, double offset) {
+    if (offset <= 0) return 0;
+    const auto at = [&](double t) {
+        Point x = q.x;
+        for (int d = 0; d < shape.dimension(); ++d) x[d] += t * q.normal[d];
+        return shape.contains(x, 0);
+    };
+    const bool start = at(0);
+    double before = 0, after = 1.01 * std::sqrt(3.0) * offset;
+    if (at(after) == start) return offset;
+    for (int k = 0; k < 50 && after - before > 1e-12 * offset; ++k) {
+        const double t = 0.5 * (before + after);
+        (at(t) == start ? before : after) = t;
+    }
+    return 0.5 * (before + after);
+}
+
+// A shape's boundary particles, in its layers, appended to the solid particles (body -1: a fixed wall or solid),
+// each with its depth behind the shape's surface.
 void addSurface(const Shape& shape, const WallLayout& layout, Normals normals, const std::vector<std::string>& open,
                 int body, CaseState& s) {
-    for (const std::unique_ptr<Shape>& layer : layerShapes(shape, layout, normals))
-        for (const BoundaryParticle& q : layer->surface(layout.spacing, normals, open)) {
+    const std::vector<std::unique_ptr<Shape>> layers = layerShapes(shape, layout, normals);
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+        const std::vector<BoundaryParticle> layer = layers[l]->surface(layout.spacing, normals, open);
+        std::vector<double> depth(layer.size());
+        const double offset = layout.offset + l * layout.spacing;
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t k = 0; k < layer.size(); ++k) depth[k] = depthBehind(shape, layer[k], offset);
+        for (std::size_t k = 0; k < layer.size(); ++k) {
             for (int d = 0; d < shape.dimension(); ++d) {
-                s.solidPosition[d].push_back(q.x[d]);
-                s.solidNormal[d].push_back(q.normal[d]);
+                s.solidPosition[d].push_back(layer[k].x[d]);
+                s.solidNormal[d].push_back(layer[k].normal[d]);
             }
             s.solidBody.push_back(body);
+            s.solidDepth.push_back(depth[k]);
         }
+    }
 }
 
 // The layers of the case's boundary kind: system/sphSchemes's `boundary` (its table: boundaries/Boundaries.H);

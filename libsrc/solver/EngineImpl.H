@@ -58,10 +58,10 @@ public:
                    sizeof(Real) + 5 * sizeof(int);
     }
 
-    // Per boundary particle: position and normal, and the extrapolated rho, p, c and u of a boundary kind that
-    // carries pressure.
+    // Per boundary particle: position and normal, the extrapolated rho, p, c and u of a boundary kind that
+    // carries pressure, and the depth of one with ghost nodes.
     static constexpr std::size_t bytesPerBoundaryParticle() {
-        return (2 * Dim + (S::Boundary::carriesPressure ? 3 + Dim : 0)) * sizeof(Real);
+        return (2 * Dim + (S::Boundary::carriesPressure ? 3 + Dim : 0) + (S::Boundary::ghostNodes ? 1 : 0)) * sizeof(Real);
     }
 
     std::vector<int> particlesBehindWalls() const override {
@@ -175,6 +175,7 @@ public:
         }
         s.solidBody = solidHost_.solidBody;
         s.solidId = solidHost_.solidId;
+        s.solidDepth = solidHost_.solidDepth;
     }
 
     // The CFL maxima come with the first rates and the guards with the corrector (backends/Combinators.H,
@@ -487,7 +488,7 @@ public:
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
                             behindWall_.bytes() + solidCellStart_.bytes() + wallRho_.bytes() + wallP_.bytes() +
-                            wallC_.bytes();
+                            wallC_.bytes() + solidDepth_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x0_[d].bytes() + u0_[d].bytes() + uPrevious_[d].bytes() + a_[d].bytes() +
                      xLow_[d].bytes() + xLow0_[d].bytes() +
@@ -642,6 +643,7 @@ private:
                 }
                 solidHost_.solidBody.push_back(s.solidBody[k]);
                 solidHost_.solidId.push_back(s.solidId[k]);
+                solidHost_.solidDepth.push_back(std::size_t(k) < s.solidDepth.size() ? s.solidDepth[k] : 0.0);
             }
             groupOffsets_[group] = static_cast<int>(groupCellStart.size());
             groupFirst_[group] = offset;
@@ -658,6 +660,16 @@ private:
             view.normal[d] = solidNormal_[d].data();
         }
         B::upload(solidCellStart_, groupCellStart);
+        if constexpr (S::Boundary::ghostNodes) {
+            // A particle with no depth would be its own ghost node: a case made before the depths were written.
+            for (double depth : solidHost_.solidDepth)
+                if (!(depth > 0))
+                    throw FatalError(where("system/sphSchemes", 0) + "`boundary " + S::Boundary::name + ";` mirrors each "
+                                     "boundary particle through its surface, and this case's particles carry no depth behind "
+                                     "it (a particle file of format version 2, or a repulsive wall's layer): run sphMakeCase again");
+            B::upload(solidDepth_, converted(solidHost_.solidDepth));
+            view.depth = solidDepth_.data();
+        }
         if constexpr (S::Boundary::carriesPressure) {
             const int solids = static_cast<int>(solidHost_.solidBody.size());
             for (Array<Real>* a : {&wallRho_, &wallP_, &wallC_}) a->resize(solids);
@@ -741,6 +753,7 @@ private:
     int groupOffsets_[maxSolidGroups] = {};
     int groupFirst_[maxSolidGroups] = {}, groupCount_[maxSolidGroups] = {};   // each group's boundary particles
     Array<Real> wallRho_, wallP_, wallC_, wallU_[Dim];   // a boundary kind that carries pressure: their state
+    Array<Real> solidDepth_;   // a boundary kind with ghost nodes: each boundary particle's depth (CaseState)
     SolidView<Real, Dim> solidView_{};
     CaseState solidHost_;
 };

@@ -85,6 +85,8 @@ struct SolidView {
     Real* wallP;
     Real* wallC;
     Real* wallU[Dim];
+    // A boundary kind with ghost nodes (boundaries/MdbcWall.H): each boundary particle's depth behind its surface.
+    const Real* depth;
     int groups;
     SolidGroupView<Real, Dim> group[maxSolidGroups];
 };

@@ -20,6 +20,8 @@
 #   split:    the rates split over threads a particle from the tutorials' counts to 1M, the tests, the tutorials (about 6 min);
 #   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float runs, RK2 and Verlet, with
 #             their function objects and without, and the obstacle tutorial (about 4 min);
+#   boundaries: the GPU tests, the wall kinds' tests on the device, repulsive / dummy / mdbc at 1M and the obstacle
+#             scene with dummy and mdbc walls (about 4 min);
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
@@ -333,6 +335,32 @@ if [ "$mode" = scale ]; then
     -cellsPerSupport "${SCALE_CPS:-1}"
   echo "scale: rc $? after $(( $(date +%s) - start )) s" | tee -a "$log"
   say "done (scale)"
+  exit 0
+fi
+
+if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every boundary kind CPU = GPU): issue 18's cost at 1M
+  appTests "MdbcWall.*:DummyWall.*:Forces.*:SplitRates.*"
+  say "boundaries at 1M fluid, float, RK2, 200 steps: repulsive (the tutorial), dummy and mdbc (the same case)"
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200
+  for kind in dummy mdbc; do
+    c=/tmp/damBreak3D-$kind
+    rm -rf "$c" && cp -r $db "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
+    sed -i "s/^boundary .*/boundary        $kind;/" "$c/system/sphSchemes"
+    bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
+  done
+  say "the obstacle tutorial's scene (dummy walls as it ships, and mdbc), float, RK2, 2000 steps"
+  obs=tutorials/damBreakObstacle3D
+  bench 60 -case $obs -backend cuda -precision float -steps 2000
+  c=/tmp/obstacle-mdbc
+  rm -rf "$c" && cp -r $obs "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
+  sed -i "s/^boundary .*/boundary        mdbc;/; s/dummyCoeffs/mdbcCoeffs/" "$c/system/sphSchemes"
+  bench 60 -case "$c" -backend cuda -precision float -steps 2000
+  say "mdbc (with delta-SPH 0.1, which it needs) on Lobovsky 3D at dp 0.005 and the still tank 3D at dp 0.01 to 20 s"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES=mdbc LOBOVSKY3D_DP=0.005 \
+    timeout 100 bash tests/validation/runBoundaries lobovsky3D 2>&1 | tee -a "$log"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES="mdbc dummy" DELTA=0.1 STILL_END=20 \
+    STILL3D_DP=0.01 timeout 250 bash tests/validation/runBoundaries stillTank3D 2>&1 | tee -a "$log"
+  say "done (boundaries)"
   exit 0
 fi
 

@@ -104,8 +104,12 @@ void compareEveryScheme(const MadeCase& made, Covered& covered) {
 template <class Real>
 void compareEverySchemeIn() {
     MadeCase wave = tutorialCase("scottRussellWave2D", 0.0233), damBreak = tutorialCase("damBreak3D", 0.04);
-    setActingCoefficients(wave.parameters);
-    setActingCoefficients(damBreak.parameters);
+    for (MadeCase* made : {&wave, &damBreak}) {
+        setActingCoefficients(made->parameters);
+        // The tutorials' one repulsive layer stands in for every kind's layers: a kind with ghost nodes mirrors it
+        // dp away (its particles lie on the surface, depth 0, which such a kind refuses).
+        for (double& depth : made->state.solidDepth) depth = 0.5 * made->parameters.dp;
+    }
     Covered covered;
     compareEveryScheme<Real, 2>(wave, covered);
     compareEveryScheme<Real, 3>(damBreak, covered);

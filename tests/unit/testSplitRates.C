@@ -3,7 +3,7 @@
 // in a fixed tree, so a split run is the whole-particle run regrouped: equal to rounding, with each wall kind, a
 // moving body, 2D and 3D, the plain and the chunked loop; and it repeats itself bit for bit. The dummy walls'
 // extrapolation splits the same way (backends' forEachSplit): a wall particle's shares dropped but the first fail
-// 36 checks of the dummy scenes.
+// 36 checks of the dummy scenes. So does mDBC's, from the ghost nodes (boundaries/MdbcWall.H).
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
@@ -59,7 +59,8 @@ Difference difference(const CaseState& a, const CaseState& b, const PhysicsParam
 TEST(SplitRates, SharesOfAParticleAddUpToItsWholeSumsWithEachWallKind) {
     struct Scene { const char* tutorial; const char* boundary; double dp; };
     for (const Scene scene : {Scene{"scottRussellWave2D", "repulsive", 0.04}, Scene{"scottRussellWave2D", "dummy", 0.015},
-                              Scene{"damBreak3D", "repulsive", 0.05}, Scene{"damBreakObstacle3D", "dummy", 0.04}}) {
+                              Scene{"scottRussellWave2D", "mdbc", 0.02}, Scene{"damBreak3D", "repulsive", 0.05},
+                              Scene{"damBreakObstacle3D", "dummy", 0.04}}) {
         TempDir dir("splitRates");
         copyTutorial(scene.tutorial, dir.path, 0.1, 0.1);
         setEntry(dir.path + "/system/sphSchemes", "boundary", scene.boundary);

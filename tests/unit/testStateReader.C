@@ -59,6 +59,7 @@ sph::CaseState knownState(int dimension, int precisionBytes, int fluid, int soli
     for (int i = 0; i < solid; ++i) {
         s.solidBody.push_back(bodies && i % 2 == 0 ? i / 2 % bodies : -1);  // fixed walls between body particles
         s.solidId.push_back(100 + i);
+        s.solidDepth.push_back(0.0031 * (i + 1));
     }
     for (int b = 0; b < bodies; ++b) s.bodyHeight.push_back(0.35 + 0.1 * b);
     return s;
@@ -91,6 +92,7 @@ Fields expectedFields(const sph::CaseState& s) {
             {"solidNormal", components(s.solidNormal)},
             {"solidBody", reals(s.solidBody)},
             {"solidId", reals(s.solidId)},
+            {"solidDepth", s.solidDepth},
             {"bodyHeight", s.bodyHeight}};
 }
 
