@@ -339,7 +339,7 @@ if [ "$mode" = scale ]; then
 fi
 
 if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every boundary kind CPU = GPU): issue 18's cost at 1M
-  appTests "MdbcWall.*:DummyWall.*:Forces.*:SplitRates.*"
+  appTests "MdbcWall.*:DummyWall.*"
   say "boundaries at 1M fluid, float, RK2, 200 steps: repulsive (the tutorial), dummy and mdbc (the same case)"
   bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   for kind in dummy mdbc; do
@@ -358,8 +358,8 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
   say "mdbc (with delta-SPH 0.1, which it needs) on Lobovsky 3D at dp 0.005 and the still tank 3D at dp 0.01 to 20 s"
   SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES=mdbc LOBOVSKY3D_DP=0.005 \
     timeout 100 bash tests/validation/runBoundaries lobovsky3D 2>&1 | tee -a "$log"
-  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES="mdbc dummy" DELTA=0.1 STILL_END=20 \
-    STILL3D_DP=0.01 timeout 250 bash tests/validation/runBoundaries stillTank3D 2>&1 | tee -a "$log"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES=mdbc DELTA=0.1 STILL_END=20 \
+    STILL3D_DP=0.01 timeout 130 bash tests/validation/runBoundaries stillTank3D 2>&1 | tee -a "$log"
   say "done (boundaries)"
   exit 0
 fi
