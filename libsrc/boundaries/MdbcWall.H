@@ -13,8 +13,7 @@
 // rises toward a corner) is reproduced exactly, with no gravity term: mDBC needs no body force of its own. Where
 // the matrix is near singular (a ghost node with few fluid neighbours: a thin film, a free surface) the
 // determinant of the dimensionless matrix (lengths in h; about 1 with a full support) falls below `determinant`
-// (mdbcCoeffs, default 1e-3; a full support gives about 1) and the Shepard sum alone is taken, as DualSPHysics
-// does below its own limit.
+// (mdbcCoeffs, default 1e-3) and the Shepard sum alone is taken, as DualSPHysics does below its own limit.
 // The velocity for the pair's viscosity is the dummy walls' slip condition with the Shepard velocity at the ghost
 // node. sphSchemes: `boundary mdbc; mdbcCoeffs { slip freeSlip; determinant 1e-3; }` (and dummyCoeffs' keywords).
 // Costs over the dummy walls: a depth a boundary particle (stored), and (Dim+1)^2 + Dim + 1 sums a wall particle
