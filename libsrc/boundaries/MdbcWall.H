@@ -105,10 +105,9 @@ struct MdbcWall : DummyWall<Real, Dim> {
         SPH_HD void finish(int index, const Partial& sum) const {
             const int k = first + index;
             const bool withFluid = sum.matrix[0][0] > Real(0);
-            const Real shepard = withFluid ? sum.right[0] / sum.matrix[0][0] : eos.rho0;
+            Real rho = withFluid ? sum.right[0] / sum.matrix[0][0] : eos.rho0;   // Shepard's
             Partial system = sum;
             Real solution[N];
-            Real rho = shepard;
             if (withFluid && solveSmall<N>(system.matrix, system.right, solution) >= wall.minimumDeterminant) {
                 // rho_w = rho_g + (x_w - x_g) . grad rho_g, with the gradient solved for in units of 1/h.
                 Vec<Real, Dim> gradient;
