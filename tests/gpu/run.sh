@@ -348,6 +348,9 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
     sed -i "s/^boundary .*/boundary        $kind;/" "$c/system/sphSchemes"
     bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
   done
+  # mdbc needs a density diffusion (NOTES), so its cost as a user runs it includes delta-SPH.
+  printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> "$c/system/sphSchemes"
+  bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
   say "the obstacle tutorial's scene (dummy walls as it ships, and mdbc), float, RK2, 2000 steps"
   obs=tutorials/damBreakObstacle3D
   bench 60 -case $obs -backend cuda -precision float -steps 2000
