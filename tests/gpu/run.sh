@@ -20,8 +20,9 @@
 #   split:    the rates split over threads a particle from the tutorials' counts to 1M, the tests, the tutorials (about 6 min);
 #   check:    the GPU tests, the sampling and forces tests on the device, the tutorials' float runs, RK2 and Verlet, with
 #             their function objects and without, and the obstacle tutorial (about 4 min);
-#   boundaries: the GPU tests, the wall kinds' tests on the device, repulsive / dummy / mdbc at 1M and the obstacle
-#             scene with dummy and mdbc walls (about 4 min);
+#   boundaries: the GPU tests, the wall kinds' tests on the device, repulsive / dummy / mdbc at 1M, the obstacle
+#             scene with dummy and mdbc walls, Kleefsman's dam break (SPHERIC test 2) with each kind, mdbc on
+#             Lobovsky 3D and the 3D still tank (about 9 min);
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
@@ -358,11 +359,18 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
   rm -rf "$c" && cp -r $obs "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
   sed -i "s/^boundary .*/boundary        mdbc;/; s/dummyCoeffs/mdbcCoeffs/" "$c/system/sphSchemes"
   bench 60 -case "$c" -backend cuda -precision float -steps 2000
+  # The cases' time directories stay in /tmp; their tables, CSVs and plots are copied into the results.
+  keep() { mkdir -p "$res/boundaries" && cp /tmp/boundaries/*.txt /tmp/boundaries/*.csv /tmp/boundaries/*.png /tmp/boundaries/*.dat "$res/boundaries/" 2>/dev/null; }
+  say "Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2) at dp 0.02 to 6 s, each wall kind"
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=/tmp/boundaries BOUNDARIES="dummy mdbc repulsive" \
+    KLEEFSMAN_DP=0.02 KLEEFSMAN_PNG=1 timeout 200 bash tests/validation/runBoundaries kleefsman3D 2>&1 | tee -a "$log"
+  keep
   say "mdbc (with delta-SPH 0.1, which it needs) on Lobovsky 3D at dp 0.005 and the still tank 3D at dp 0.01 to 20 s"
-  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES=mdbc LOBOVSKY3D_DP=0.005 \
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=/tmp/boundaries BOUNDARIES=mdbc LOBOVSKY3D_DP=0.005 \
     timeout 100 bash tests/validation/runBoundaries lobovsky3D 2>&1 | tee -a "$log"
-  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=$res/boundaries BOUNDARIES=mdbc DELTA=0.1 STILL_END=20 \
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=/tmp/boundaries BOUNDARIES=mdbc DELTA=0.1 STILL_END=20 \
     STILL3D_DP=0.01 timeout 130 bash tests/validation/runBoundaries stillTank3D 2>&1 | tee -a "$log"
+  keep
   say "done (boundaries)"
   exit 0
 fi
