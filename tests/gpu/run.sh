@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|check|split|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|check|split|boundaries|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -23,6 +23,7 @@
 #   boundaries: the GPU tests, the wall kinds' tests on the device, repulsive / dummy / mdbc at 1M, the obstacle
 #             scene with dummy and mdbc walls, Kleefsman's dam break (SPHERIC test 2) with each kind, mdbc on
 #             Lobovsky 3D and the 3D still tank (about 9 min);
+#   kleefsman: Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2), each wall kind (about 6 min);
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
@@ -66,7 +67,7 @@ appTests() {
     tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran|^\[forces\]"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
-case $mode in accuracy|compare|features|seedCounts|boundaries3D|timeToSolution) ;; *) gpuTests ;; esac
+case $mode in accuracy|compare|features|seedCounts|boundaries3D|kleefsman|timeToSolution) ;; *) gpuTests ;; esac
 [ "$mode" = quick ] || [ "$mode" = perf ] && appTests
 
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
@@ -336,6 +337,28 @@ if [ "$mode" = scale ]; then
     -cellsPerSupport "${SCALE_CPS:-1}"
   echo "scale: rc $? after $(( $(date +%s) - start )) s" | tee -a "$log"
   say "done (scale)"
+  exit 0
+fi
+
+# kleefsman: Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2) to 6 s, each wall kind at dp 0.02
+# (82k fluid), then the dummy walls and mdbc at KLEEFSMAN_FINE (default 0.0133: 280k fluid).
+if [ "$mode" = kleefsman ]; then
+  for v in "0.02 dummy mdbc repulsive" "${KLEEFSMAN_FINE:-0.0133} dummy" "${KLEEFSMAN_FINE:-0.0133} mdbc"; do
+    set -- $v; dp=$1; shift
+    say "Kleefsman et al. (2005), SPHERIC test 2, dp $dp to 6 s: $*"
+    SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=/tmp/kleefsman/$dp BOUNDARIES="$*" KLEEFSMAN_DP=$dp \
+      timeout 200 bash tests/validation/runBoundaries kleefsman3D 2>&1 | tee -a "$log"
+    for f in /tmp/kleefsman/$dp/*.txt /tmp/kleefsman/$dp/*.csv; do
+      [ -e "$f" ] && mkdir -p "$res/kleefsman" && cp "$f" "$res/kleefsman/$dp-$(basename "$f")"
+    done
+    # Each run's records and log as a file of its own in $OUT (five of the eight files a call returns), so that
+    # kleefsman.py can draw them on the workstation (no gnuplot on the GPU machine).
+    for k in "$@"; do
+      [ -d "/tmp/kleefsman/$dp/kleefsman3D-$k/postProcessing" ] && tar cJf "$OUT/kleefsman-$dp-$k.tar.xz" \
+        -C "/tmp/kleefsman/$dp" "kleefsman3D-$k/postProcessing" "kleefsman3D-$k/log.sphSolve"
+    done
+  done
+  say "done (kleefsman)"
   exit 0
 fi
 

@@ -2,11 +2,12 @@
 # kleefsman.py CASE [--csv FILE] [--png FILE] : runBoundaries' kleefsman3D case (SPHERIC test 2, the MARIN dam break
 # against a box) against the experiment's record (tests/validation/data/kleefsman2005_spheric2.csv): the box's
 # pressures P1-P8 (the probes `boxPressure`, every step) and the water heights H1-H4 (the wave gauges `waterHeight`).
+# Both records are first averaged over 5 ms: a probe's value every step carries the weakly compressible fluid's
+# acoustic noise (kPa at a few hundred Hz), which the experiment's sensors, 1 kHz and a face of their own, do not.
 # For each signal over the simulated part of the record: the arrival (pressure past 500 Pa, height past 0.02 m; the
-# experiment's noise is about 100 Pa and 1 mm), the first impact's peak (P1-P4 in 0.3-0.8 s, both records averaged
-# over 5 ms: the sensors' own averaging and one probe value a step are not alike), the whole record's peak (P5-P8),
-# the impulse (the integral of p over the record) and the rms of SPH - experiment on the experiment's times. Prints
-# the table, writes it (--csv) and draws both records of every signal (--png, gnuplot).
+# experiment's noise is about 100 Pa and 1 mm), the first impact's peak (P1-P4 in 0.3-0.8 s) or the record's (the
+# others), the impulse (the integral over the record) and the rms of SPH - experiment on the experiment's times.
+# Prints the table, writes it (--csv) and draws both records, unaveraged, of every signal (--png, gnuplot).
 import argparse, os, shutil, subprocess
 import numpy as np
 
@@ -44,6 +45,9 @@ def smooth(t, v, width=0.005):
     return (np.interp(hi, t, c) - np.interp(lo, t, c)) / span
 
 
+integral = getattr(np, "trapezoid", None) or np.trapz   # NumPy 2 renamed trapz
+
+
 def arrival(t, v, threshold):
     past = np.nonzero(v > threshold)[0]
     return t[past[0]] if len(past) else float("nan")
@@ -62,14 +66,14 @@ for k, name in enumerate(names):
     se, ss = smooth(te, ve), smooth(ts, vs)
     threshold = 500.0 if pressure else 0.02
     window = (0.3, 0.8) if name in ("P1", "P2", "P3", "P4") else (0.0, end)
-    sim = np.interp(te[inside], ts, vs)
+    sim = np.interp(te[inside], ts, ss)
     rows.append(dict(
         signal=name, unit="Pa" if pressure else "m",
-        arrival_exp=arrival(te[inside], ve[inside], threshold) if name != "H4" else float("nan"),
-        arrival_sph=arrival(ts, vs, threshold) if name != "H4" else float("nan"),
+        arrival_exp=arrival(te[inside], se[inside], threshold) if name != "H4" else float("nan"),
+        arrival_sph=arrival(ts, ss, threshold) if name != "H4" else float("nan"),
         peak_exp=peak(te[inside], se[inside], window), peak_sph=peak(ts, ss, window),
-        impulse_exp=float(np.trapz(ve[inside], te[inside])), impulse_sph=float(np.trapz(vs[ts <= end], ts[ts <= end])),
-        rms=float(np.sqrt(np.mean((sim - ve[inside]) ** 2)))))
+        impulse_exp=float(integral(ve[inside], te[inside])), impulse_sph=float(integral(vs[ts <= end], ts[ts <= end])),
+        rms=float(np.sqrt(np.mean((sim - se[inside]) ** 2)))))
 
 print("Kleefsman et al. (2005), SPHERIC test 2, to t = %.2f s (experiment: tests/validation/data/"
       "kleefsman2005_spheric2.csv)" % end)
@@ -81,8 +85,8 @@ for r in rows:
           "%-4s %-4s %9.3f %9.3f  %10.3f %10.3f  %11.4f %11.4f %7.2f  %9.4f"
     print(fmt % (r["signal"], r["unit"], r["arrival_sph"], r["arrival_exp"], r["peak_sph"], r["peak_exp"],
                  r["impulse_sph"], r["impulse_exp"], ratio, r["rms"]))
-print("arrives: first past 500 Pa / 0.02 m [s]; peak: 5 ms mean, P1-P4 the first impact (0.3-0.8 s), the others the"
-      " record's; impulse: integral over the record [Pa s / m s]; rms: SPH - experiment on its times")
+print("both records averaged over 5 ms; arrives: first past 500 Pa / 0.02 m [s]; peak: P1-P4 the first impact"
+      " (0.3-0.8 s), the others the record's; impulse: integral over the record [Pa s / m s]; rms: SPH - experiment")
 if a.csv:
     with open(a.csv, "w") as f:
         keys = list(rows[0].keys())
