@@ -341,21 +341,45 @@ if [ "$mode" = scale ]; then
 fi
 
 # kleefsman: Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2) to 6 s, each wall kind at dp 0.02
-# (82k fluid), then the dummy walls and mdbc at KLEEFSMAN_FINE (default 0.0133: 280k fluid).
+# (82k fluid), then the dummy walls and mdbc at KLEEFSMAN_FINE (default 0.0133: 280k fluid); KLEEFSMAN_RUNS replaces
+# that list ("DP KIND..." items, ";" between them), KLEEFSMAN_WALL the tank's height (runBoundaries).
+# Where a run stops on a guard, its last good state's fluid outside the tank's walls is counted.
+outside() {
+  python3 - "$1" <<'PY'
+import sys, os
+sys.path.insert(0, "etc/python")
+import sphState, numpy as np
+case = sys.argv[1]
+times = sphState.timeDirectories(case)
+s = sphState.read(os.path.join(times[-1][1], "particles.bin"))
+x = s.position
+out = (x[:, 0] < 0) | (x[:, 0] > 3.22) | (x[:, 1] < 0) | (x[:, 1] > 1)
+print("last good state t = %.4f s: %d fluid particles, %d outside the tank's walls (x 0-3.22, y 0-1), %d above z = 1 m"
+      % (s.time, len(x), int(out.sum()), int((x[:, 2] > 1).sum())))
+for i in np.nonzero(out)[0][:10]:
+    print("  outside: id %d position (%.4f %.4f %.4f) velocity (%.3f %.3f %.3f)" % ((s.fluidId[i],) + tuple(x[i]) + tuple(s.velocity[i])))
+PY
+}
 if [ "$mode" = kleefsman ]; then
-  for v in "0.02 dummy mdbc repulsive" "${KLEEFSMAN_FINE:-0.0133} dummy" "${KLEEFSMAN_FINE:-0.0133} mdbc"; do
+  IFS=';' read -ra runs <<< "${KLEEFSMAN_RUNS:-0.02 dummy mdbc repulsive;${KLEEFSMAN_FINE:-0.0133} dummy;${KLEEFSMAN_FINE:-0.0133} mdbc}"
+  for v in "${runs[@]}"; do
     set -- $v; dp=$1; shift
     say "Kleefsman et al. (2005), SPHERIC test 2, dp $dp to 6 s: $*"
     SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=/tmp/kleefsman/$dp BOUNDARIES="$*" KLEEFSMAN_DP=$dp \
       timeout 200 bash tests/validation/runBoundaries kleefsman3D 2>&1 | tee -a "$log"
+    for k in "$@"; do
+      c=/tmp/kleefsman/$dp/kleefsman3D${KLEEFSMAN_WALL:+-wall$KLEEFSMAN_WALL}-$k
+      grep -q "guard failed" "$c/log.sphSolve" 2>/dev/null && outside "$c" 2>&1 | tee -a "$log"
+    done
     for f in /tmp/kleefsman/$dp/*.txt /tmp/kleefsman/$dp/*.csv; do
       [ -e "$f" ] && mkdir -p "$res/kleefsman" && cp "$f" "$res/kleefsman/$dp-$(basename "$f")"
     done
     # Each run's records and log as a file of its own in $OUT (five of the eight files a call returns), so that
     # kleefsman.py can draw them on the workstation (no gnuplot on the GPU machine).
     for k in "$@"; do
-      [ -d "/tmp/kleefsman/$dp/kleefsman3D-$k/postProcessing" ] && tar cJf "$OUT/kleefsman-$dp-$k.tar.xz" \
-        -C "/tmp/kleefsman/$dp" "kleefsman3D-$k/postProcessing" "kleefsman3D-$k/log.sphSolve"
+      n=kleefsman3D${KLEEFSMAN_WALL:+-wall$KLEEFSMAN_WALL}-$k
+      [ -d "/tmp/kleefsman/$dp/$n/postProcessing" ] && tar cJf "$OUT/kleefsman-$dp-$n.tar.xz" \
+        -C "/tmp/kleefsman/$dp" "$n/postProcessing" "$n/log.sphSolve"
     done
   done
   say "done (kleefsman)"
