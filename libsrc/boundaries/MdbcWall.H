@@ -16,8 +16,8 @@
 // (mdbcCoeffs, default 1e-3) and the Shepard sum alone is taken, as DualSPHysics does below its own limit.
 // The velocity for the pair's viscosity is the dummy walls' slip condition with the Shepard velocity at the ghost
 // node. sphSchemes: `boundary mdbc; mdbcCoeffs { slip freeSlip; determinant 1e-3; }` (and dummyCoeffs' keywords).
-// Costs over the dummy walls: a depth a boundary particle (stored), and (Dim+1)^2 + Dim + 1 sums a wall particle
-// and a (Dim+1) solve per extrapolation.
+// Costs over the dummy walls: a depth a boundary particle (stored), and 2 + 4 Dim + Dim (Dim + 1) / 2 sums a wall
+// particle (20 in 3D, the symmetric block's share once) and a (Dim+1) solve per extrapolation.
 #pragma once
 #include "boundaries/DummyWall.H"
 #include "core/SmallSolve.H"
@@ -59,18 +59,24 @@ struct MdbcWall : DummyWall<Real, Dim> {
         MdbcWall wall;
         const int* order = nullptr;   // forEachFluidWithin's
 
+        // The system's sums with q = (x_g - x_j) / h and G = h grad W_gj V_j / q (the radial kernel's gradient is
+        // along q): its first row is (sum W V, -sum W V q^T), its first column sum G q, its lower block -sum G q q^T,
+        // symmetric (Dim (Dim + 1) / 2 sums instead of Dim^2), the right side (sum rho W V, sum rho G q).
+        static constexpr int pairsOf = Dim * (Dim + 1) / 2;
         struct Partial {
-            Real matrix[N][N] = {};   // the system above, lengths in h
-            Real right[N] = {};
+            Real sumW = Real(0), sumRhoW = Real(0);
+            Vec<Real, Dim> sumWq = Vec<Real, Dim>::zero(), sumGq = Vec<Real, Dim>::zero(), sumRhoGq = Vec<Real, Dim>::zero();
+            Real sumGqq[pairsOf] = {};   // (a, b) with a <= b, row by row
             Vec<Real, Dim> sumUW = Vec<Real, Dim>::zero();
         };
         SPH_HD SPH_INLINE static void add(Partial& sum, const Partial& share) {
+            sum.sumW += share.sumW;
+            sum.sumRhoW += share.sumRhoW;
+            sum.sumWq += share.sumWq;
+            sum.sumGq += share.sumGq;
+            sum.sumRhoGq += share.sumRhoGq;
             SPH_UNROLL
-            for (int r = 0; r < N; ++r) {
-                SPH_UNROLL
-                for (int c = 0; c < N; ++c) sum.matrix[r][c] += share.matrix[r][c];
-                sum.right[r] += share.right[r];
-            }
+            for (int k = 0; k < pairsOf; ++k) sum.sumGqq[k] += share.sumGqq[k];
             sum.sumUW += share.sumUW;
         }
 
@@ -83,19 +89,21 @@ struct MdbcWall : DummyWall<Real, Dim> {
             Partial sum;
             forEachFluidWithin(f, grid, cellStart, order, xg, wall.support2, part, parts,
                                [&](const Packed4<Real>& xRho, const Packed4<Real>& uP, const Vec<Real, Dim>& r, Real r2) {
-                const Real volume = wall.mass / xRho.v[3];
+                const Real rho = xRho.v[3], volume = wall.mass / rho;
                 const Real W = kernel.value(msqrt(r2)) * volume;
-                const Vec<Real, Dim> gradW = (kernel.gradFactor(r2) * volume * wall.h) * r;   // grad_g W_gj V_j h
-                const Vec<Real, Dim> e = (-wall.inverseH) * r;                                  // (x_j - x_g) / h
-                sum.matrix[0][0] += W;
-                sum.right[0] += xRho.v[3] * W;
+                const Real G = kernel.gradFactor(r2) * volume * wall.h * wall.h;
+                const Vec<Real, Dim> q = wall.inverseH * r;
+                const Vec<Real, Dim> Gq = G * q;
+                sum.sumW += W;
+                sum.sumRhoW += rho * W;
+                sum.sumWq += W * q;
+                sum.sumGq += Gq;
+                sum.sumRhoGq += rho * Gq;
+                int pair = 0;
                 SPH_UNROLL
                 for (int a = 0; a < Dim; ++a) {
-                    sum.matrix[0][1 + a] += W * e[a];
-                    sum.matrix[1 + a][0] += gradW[a];
                     SPH_UNROLL
-                    for (int b = 0; b < Dim; ++b) sum.matrix[1 + a][1 + b] += gradW[a] * e[b];
-                    sum.right[1 + a] += xRho.v[3] * gradW[a];
+                    for (int b = a; b < Dim; ++b) sum.sumGqq[pair++] += Gq[a] * q[b];
                 }
                 sum.sumUW += W * vectorPart<Real, Dim>(uP);
             });
@@ -104,18 +112,28 @@ struct MdbcWall : DummyWall<Real, Dim> {
 
         SPH_HD void finish(int index, const Partial& sum) const {
             const int k = first + index;
-            const bool withFluid = sum.matrix[0][0] > Real(0);
-            Real rho = withFluid ? sum.right[0] / sum.matrix[0][0] : eos.rho0;   // Shepard's
-            Partial system = sum;
-            Real solution[N];
-            if (withFluid && solveSmall<N>(system.matrix, system.right, solution) >= wall.minimumDeterminant) {
+            const bool withFluid = sum.sumW > Real(0);
+            Real rho = withFluid ? sum.sumRhoW / sum.sumW : eos.rho0;   // Shepard's
+            Real matrix[N][N], right[N], solution[N];
+            matrix[0][0] = sum.sumW;
+            right[0] = sum.sumRhoW;
+            int pair = 0;
+            SPH_UNROLL
+            for (int a = 0; a < Dim; ++a) {
+                matrix[0][1 + a] = -sum.sumWq[a];
+                matrix[1 + a][0] = sum.sumGq[a];
+                right[1 + a] = sum.sumRhoGq[a];
+                SPH_UNROLL
+                for (int b = a; b < Dim; ++b, ++pair) matrix[1 + a][1 + b] = matrix[1 + b][1 + a] = -sum.sumGqq[pair];
+            }
+            if (withFluid && solveSmall<N>(matrix, right, solution) >= wall.minimumDeterminant) {
                 // rho_w = rho_g + (x_w - x_g) . grad rho_g, with the gradient solved for in units of 1/h.
                 Vec<Real, Dim> gradient;
                 SPH_UNROLL
                 for (int a = 0; a < Dim; ++a) gradient[a] = solution[1 + a];
                 rho = solution[0] - wall.inverseH * dot(mirror(k), gradient);
             }
-            const Vec<Real, Dim> uf = withFluid ? (Real(1) / sum.matrix[0][0]) * sum.sumUW : Vec<Real, Dim>::zero();
+            const Vec<Real, Dim> uf = withFluid ? (Real(1) / sum.sumW) * sum.sumUW : Vec<Real, Dim>::zero();
             wall.storeState(s, k, eos, eos.pressure(mmax(rho, eos.rho0)), withFluid, uf, group.velocity);
         }
     };

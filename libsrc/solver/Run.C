@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include "caseio/CaseChecks.H"
 #include "caseio/CaseSettings.H"
@@ -54,6 +55,29 @@ void banner(const SolveOptions& o, const std::string& caseDir) {
               << "\nCase   : " << std::filesystem::absolute(caseDir).lexically_normal().string() << "\n\n";
 }
 
+// For a particle behind a wall: the top, along -g, of the wall particles within the kernel's support of its
+// vertical line, when the particle is at or above their top row (less than dp/2 below it): fluid that went over
+// an open tank's wall, not through it (NaN otherwise, and without gravity).
+double overTheTop(const CaseState& s, const PhysicsParameters& p, std::size_t i) {
+    const std::array<double, 3> up = p.up();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (up[0] == 0 && up[1] == 0 && up[2] == 0) return nan;
+    auto height = [&](const auto& position, std::size_t k) {
+        double z = 0;
+        for (int d = 0; d < s.dimension; ++d) z += position[d][k] * up[d];
+        return z;
+    };
+    const double zi = height(s.position, i), reach2 = p.supportRadius() * p.supportRadius();
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < s.solidCount(); ++k) {
+        double lateral2 = 0;
+        const double dz = height(s.solidPosition, k) - zi;
+        for (int d = 0; d < s.dimension; ++d) lateral2 += std::pow(s.solidPosition[d][k] - s.position[d][i] - dz * up[d], 2);
+        if (lateral2 < reach2) top = std::max(top, zi + dz);
+    }
+    return zi > top - 0.5 * p.dp ? top : nan;
+}
+
 // Names the violated guard and the first offending particles (id, position, field and value), by the rule the
 // device checked (solver/Guards.H).
 std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double band, const std::vector<int>& behind) {
@@ -79,6 +103,10 @@ std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double
             o << "), velocity (";
             for (int d = 0; d < s.dimension; ++d) o << (d ? " " : "") << s.velocity[d][i];
             o << "), density " << s.density[i];
+            const double top = code == guardBehindWall ? overTheTop(s, p, i) : std::numeric_limits<double>::quiet_NaN();
+            if (top == top)
+                o << ": above the wall particles beside it (their top at height " << top << " m), so over an open"
+                  << " wall's top, not through it: spray; higher walls in system/sphMakeCaseDict keep it in";
         }
     }
     return std::to_string(count) + " particle(s) failed:" + o.str();

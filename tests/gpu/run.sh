@@ -22,7 +22,7 @@
 #             their function objects and without, and the obstacle tutorial (about 4 min);
 #   boundaries: the GPU tests, the wall kinds' tests on the device, repulsive / dummy / mdbc at 1M, the obstacle
 #             scene with dummy and mdbc walls, Kleefsman's dam break (SPHERIC test 2) with each kind, mdbc on
-#             Lobovsky 3D and the 3D still tank (about 9 min);
+#             Lobovsky 3D and the 3D still tank (about 9 min; COST_ONLY=1: the tests and the 1M rows, about 2 min);
 #   kleefsman: Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2), each wall kind (about 6 min);
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
@@ -342,7 +342,8 @@ fi
 
 # kleefsman: Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2) to 6 s, each wall kind at dp 0.02
 # (82k fluid), then the dummy walls and mdbc at KLEEFSMAN_FINE (default 0.0133: 280k fluid); KLEEFSMAN_RUNS replaces
-# that list ("DP KIND..." items, ";" between them), KLEEFSMAN_WALL the tank's height (runBoundaries).
+# that list ("DP KIND..." items, ";" between them), KLEEFSMAN_WALL the tank's height (runBoundaries), KLEEFSMAN_LIMIT
+# each item's seconds (200).
 # Where a run stops on a guard, its last good state's fluid outside the tank's walls is counted.
 outside() {
   python3 - "$1" <<'PY'
@@ -366,7 +367,7 @@ if [ "$mode" = kleefsman ]; then
     set -- $v; dp=$1; shift
     say "Kleefsman et al. (2005), SPHERIC test 2, dp $dp to 6 s: $*"
     SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda PY=python3 OUT=/tmp/kleefsman/$dp BOUNDARIES="$*" KLEEFSMAN_DP=$dp \
-      timeout 200 bash tests/validation/runBoundaries kleefsman3D 2>&1 | tee -a "$log"
+      timeout "${KLEEFSMAN_LIMIT:-200}" bash tests/validation/runBoundaries kleefsman3D 2>&1 | tee -a "$log"
     for k in "$@"; do
       c=/tmp/kleefsman/$dp/kleefsman3D${KLEEFSMAN_WALL:+-wall$KLEEFSMAN_WALL}-$k
       grep -q "guard failed" "$c/log.sphSolve" 2>/dev/null && outside "$c" 2>&1 | tee -a "$log"
@@ -399,6 +400,7 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
   # mdbc needs a density diffusion (NOTES), so its cost as a user runs it includes delta-SPH.
   printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> "$c/system/sphSchemes"
   bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
+  [ -n "${COST_ONLY:-}" ] && { say "done (boundaries: COST_ONLY, the tests and the 1M rows)"; exit 0; }
   say "the obstacle tutorial's scene (dummy walls as it ships, and mdbc), float, RK2, 2000 steps"
   obs=tutorials/damBreakObstacle3D
   bench 60 -case $obs -backend cuda -precision float -steps 2000

@@ -141,6 +141,35 @@ TEST(DummyWall, ParticleInsideTheFloorIsCaught) {
     const RunResult r = runApp("sphSolve", "-case " + dir.path);
     EXPECT_EQ(r.exitCode, 3) << r.output;
     EXPECT_NE(r.output.find("crossed a wall"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("over an open wall"), std::string::npos) << r.output;   // it went through the floor
+}
+
+// Spray that goes over an open tank's wall lands behind the wall's layers above them, which the crossing guard
+// flags (SPHERIC test 2 at dp 0.0133, NOTES): the message says it went over the top, not through the wall.
+TEST(DummyWall, ParticleOverTheWallsTopIsToldApartFromOneThroughIt) {
+    TempDir dir("dummyOverTop");
+    const double dp = 0.02;
+    writeDummyTank(dir.path, dp, 0.4, 0.2, 0.05, 0.05);
+    std::string make = readFile(dir.path + "/system/sphMakeCaseDict");   // room behind the left wall
+    make.replace(make.find("min (-0.05 -0.05)"), 17, "min (-0.2 -0.05)");
+    writeFile(dir.path + "/system/sphMakeCaseDict", make);
+    ASSERT_EQ(runApp("sphMakeCase", "-case " + dir.path).exitCode, 0);
+    // The left wall's outermost layer (its smallest x) and that layer's top row; one fluid particle a spacing
+    // behind it, a third of a spacing above the row, falling.
+    CaseState s = readStateFile(dir.path + "/0/particles.bin");
+    double outer = 1e9, top = -1e9;
+    for (std::size_t k = 0; k < s.solidCount(); ++k) outer = std::min(outer, s.solidPosition[0][k]);
+    for (std::size_t k = 0; k < s.solidCount(); ++k)
+        if (s.solidPosition[0][k] < outer + 1e-9) top = std::max(top, s.solidPosition[1][k]);
+    s.position[0][0] = outer - dp;
+    s.position[1][0] = top + dp / 3;
+    s.velocity[0][0] = 0;
+    s.velocity[1][0] = -0.5;
+    writeStateFile(dir.path + "/0/particles.bin", s);
+    const RunResult r = runApp("sphSolve", "-case " + dir.path);
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("crossed a wall"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("over an open wall's top, not through it"), std::string::npos) << r.output;
 }
 
 TEST(DummyWall, CaseMadeForAnotherBoundaryIsRefused) {
