@@ -400,6 +400,9 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
   # mdbc needs a density diffusion (NOTES), so its cost as a user runs it includes delta-SPH.
   printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> "$c/system/sphSchemes"
   bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
+  # Carried variants (tests/gpu/packVariant) against this build on the same mdbc case, twice (the rows' noise).
+  compareBase -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
+  compareBase -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
   [ -n "${COST_ONLY:-}" ] && { say "done (boundaries: COST_ONLY, the tests and the 1M rows)"; exit 0; }
   say "the obstacle tutorial's scene (dummy walls as it ships, and mdbc), float, RK2, 2000 steps"
   obs=tutorials/damBreakObstacle3D
