@@ -2,6 +2,7 @@
 // (interactions/FluidPair.H) and the boundary particles (the scheme's boundary kind), and what they give the
 // time step (the CFL maxima).
 #pragma once
+#include "grid/CandidateChunks.H"
 #include "grid/CellGrid.H"
 #include "interactions/FluidPair.H"
 #include "solver/FluidView.H"
@@ -30,10 +31,13 @@ SPH_HD SPH_INLINE typename FluidPair<Real, Dim, S>::Particle fluidParticle(const
 // withBodies false visits the fixed walls alone (group 0, which never moves) for a scene without bodies: without
 // the loop over groups and their frames the float 3D rates kernel needs 48 registers instead of 56 (NOTES).
 // part and parts: only the candidates begin + part, begin + part + parts, ... of each range (a thread's share of
-// a particle, EvaluateRates::partial).
+// a particle, EvaluateRates::partial). chunk > 1: a wall that carries pressure, whose particles are neighbours
+// within its support2, has its candidates tested in chunks first (grid/CandidateChunks.H; its interact does
+// nothing for the others, so the visits that count are the plain loop's, in its order).
 template <bool withBodies, class Real, int Dim, class Wall, class Visit>
 SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, const Wall& wall, const Vec<Real, Dim>& x,
-                                                const Vec<Real, Dim>& u, const Visit& visit, int part = 0, int parts = 1) {
+                                                const Vec<Real, Dim>& u, const Visit& visit, int part = 0, int parts = 1,
+                                                int chunk = 1) {
     const Real wallEps = wall.depthFactor(x);
     const int groups = withBodies ? s.groups : 1;
     for (int g = 0; g < groups; ++g) {
@@ -44,6 +48,15 @@ SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, c
         int cg[Dim];
         group.grid.coords(xg, cg);
         group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
+            if constexpr (Wall::carriesPressure) {
+                if (chunk > 1) {
+                    forEachInsideChunked(begin, end, part, parts, chunk, -1, [&](int k) {
+                        const Vec<Real, Dim> r = xg - load<Real, Dim>(s.x, k);
+                        return dot(r, r) < wall.support2;
+                    }, [&](int k) { visit(g, xg, ug, depthEps, k); });
+                    return;
+                }
+            }
             for (int k = begin + part; k < end; k += parts) visit(g, xg, ug, depthEps, k);
         });
     }
@@ -88,10 +101,8 @@ struct EvaluateRates {
         const Particle pi = particle(i);
         Partial sum;
 
-        // Each range is taken in chunks, in two passes: find the candidates inside the support, then
-        // evaluate those pairs. The threads of a GPU warp then run the pair terms together, about as often
-        // as the most neighbours one of them has, instead of at every candidate where any one has a hit
-        // (a quarter of the candidates are inside the support). The order of the sums is the same. Chunk 1
+        // Each range is taken in chunks, in two passes (grid/CandidateChunks.H): find the candidates inside the
+        // support, then evaluate those pairs, so that the threads of a GPU warp run the pair terms together. Chunk 1
         // is the plain loop, which a CPU runs faster (NOTES: benchmarks).
         int c[Dim];
         grid.decode(f.cell[i], c);
@@ -105,30 +116,20 @@ struct EvaluateRates {
                 }
                 return;
             }
-            // The candidates inside are bits of a mask, not a list: a list indexed by a counter lives in
-            // the GPU thread's local memory (a 144-byte stack frame), the mask in one register. The particle
-            // itself is cleared from the mask once per chunk, not tested at every candidate.
-            const int span = chunk * parts;
-            for (int first = begin + part; first < end; first += span) {
-                const int last = end - first > span ? first + span : end;
-                unsigned inside = 0, bit = 1;
-                for (int j = first; j < last; j += parts, bit <<= 1) {
-                    const Vec<Real, Dim> rij = pi.x - vectorPart<Real, Dim>(loadRecord(f.xRho, j));
-                    if (dot(rij, rij) < support2) inside |= bit;
-                }
-                if (i >= first && i < last && (i - first) % parts == 0) inside &= ~(1u << ((i - first) / parts));
-                for (; inside != 0; inside &= inside - 1) {
-                    const Particle pj = particle(first + parts * lowestSetBit(inside));
-                    const Vec<Real, Dim> rij = pi.x - pj.x;
-                    pair.accumulate(pi, pj, rij, dot(rij, rij), sum.density, sum.diffusion, sum.acceleration);
-                }
-            }
+            forEachInsideChunked(begin, end, part, parts, chunk, i, [&](int j) {
+                const Vec<Real, Dim> rij = pi.x - vectorPart<Real, Dim>(loadRecord(f.xRho, j));
+                return dot(rij, rij) < support2;
+            }, [&](int j) {
+                const Particle pj = particle(j);
+                const Vec<Real, Dim> rij = pi.x - pj.x;
+                pair.accumulate(pi, pj, rij, dot(rij, rij), sum.density, sum.diffusion, sum.acceleration);
+            });
         }, cutRows, pi.x);
 
         bool behind = false;
         forEachBoundaryNeighbour<withBodies>(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
             behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, sum.density, sum.acceleration);
-        }, part, parts);
+        }, part, parts, chunk);
         sum.behind = behind;
         return sum;
     }

@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|check|split|boundaries|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|check|split|boundaries|walls|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
@@ -23,6 +23,9 @@
 #   boundaries: the GPU tests, the wall kinds' tests on the device, repulsive / dummy / mdbc at 1M, the obstacle
 #             scene with dummy and mdbc walls, Kleefsman's dam break (SPHERIC test 2) with each kind, mdbc on
 #             Lobovsky 3D and the 3D still tank (about 9 min; COST_ONLY=1: the tests and the 1M rows, about 2 min);
+#   walls:    the GPU tests, the wall kinds' tests on the device, each wall kind at 1M and the obstacle tutorial with
+#             every carried variant beside this build, and ncu of the dummy and mdbc steps (a change of the walls' loops
+#             on one card; about 1 min with two builds);
 #   kleefsman: Kleefsman et al. (2005)'s dam break against a box (SPHERIC test 2), each wall kind (about 6 min);
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
@@ -159,9 +162,10 @@ retheory() { local name=$1 theory=$2
 kernelTimes() {
   command -v ncu > /dev/null || return 0
   say "where a step's time goes: every kernel of 10 steps (5 warm-up + 5), 3D 1M float ${*:-(default search)}"
+  local csv=$res/ncu_kernels$(basename "${KERNEL_CASE:-}").csv
   timeout 60 ncu --clock-control none --csv --metrics gpu__time_duration.sum --kernel-name-base demangled \
-    "$bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda -steps 5 "$@" > "$res/ncu_kernels.csv" 2>&1
-  python3 tests/gpu/kernelTimes.py "$res/ncu_kernels.csv" 10 2>&1 | tee -a "$log"
+    "$bin/sphBenchmark" -case "${KERNEL_CASE:-$db}" -dp 0.00423 -precision float -backend cuda -steps 5 "$@" > "$csv" 2>&1
+  python3 tests/gpu/kernelTimes.py "$csv" 10 2>&1 | tee -a "$log"
 }
 
 # The builds against each other at 1M: the dam-break tutorial without its function objects, which the earlier
@@ -384,6 +388,28 @@ if [ "$mode" = kleefsman ]; then
     done
   done
   say "done (kleefsman)"
+  exit 0
+fi
+
+if [ "$mode" = walls ]; then   # after the GPU tests: the walls' loops against the carried variants, one card
+  appTests "MdbcWall.*:DummyWall.*"
+  say "the walls' cost at 1M fluid, float, RK2, 200 steps: each carried variant (tests/gpu/packVariant) and this build"
+  for kind in repulsive dummy mdbc; do
+    c=/tmp/damBreak3D-$kind
+    rm -rf "$c" && cp -r $db "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
+    sed -i "s/^boundary .*/boundary        $kind;/" "$c/system/sphSchemes"
+    # mdbc needs a density diffusion (NOTES), so its cost as a user runs it includes delta-SPH.
+    [ $kind = mdbc ] && printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> "$c/system/sphSchemes"
+    compareBase -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
+  done
+  say "the obstacle tutorial as it ships (dummy walls, 26896 wall particles to 9900 fluid), 2000 steps"
+  compareBase -case tutorials/damBreakObstacle3D -backend cuda -precision float -steps 2000
+  say "repulsive walls with delta-SPH at 1M: the like-for-like cost of mdbc, which needs the diffusion"
+  printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> /tmp/damBreak3D-repulsive/system/sphSchemes
+  compareBase -case /tmp/damBreak3D-repulsive -dp 0.00423 -backend cuda -precision float -steps 200
+  # Where each wall kind's step goes (ncu, this build).
+  for kind in dummy mdbc; do KERNEL_CASE=/tmp/damBreak3D-$kind kernelTimes; done
+  say "done (walls)"
   exit 0
 fi
 

@@ -3,10 +3,12 @@
 // in a fixed tree, so a split run is the whole-particle run regrouped: equal to rounding, with each wall kind, a
 // moving body, 2D and 3D, the plain and the chunked loop; and it repeats itself bit for bit. The dummy walls'
 // extrapolation splits the same way (backends' forEachSplit): a wall particle's shares dropped but the first fail
-// 36 checks of the dummy scenes. So does mDBC's, from the ghost nodes (boundaries/MdbcWall.H).
+// 36 checks of the dummy scenes. So does mDBC's, from the ghost nodes (boundaries/MdbcWall.H). The chunked loop
+// (the device's) gives the plain loop's results bit for bit, over the fluid and over the walls' particles.
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include "TestSupport.H"
 #include "backends/Combinators.H"
@@ -68,11 +70,25 @@ TEST(SplitRates, SharesOfAParticleAddUpToItsWholeSumsWithEachWallKind) {
         PhysicsParameters p = made.parameters;
         readSchemes(dir.path, p);
         const std::string what = std::string(scene.tutorial) + ", " + scene.boundary;
+        // The plain loop's results by the number of shares: the chunked loop over the fluid and the walls' particles
+        // (grid/CandidateChunks.H) only regroups the candidates, so it must give them bit for bit.
+        std::map<int, CaseState> plain;
+        const auto expectPlain = [&](const CaseState& s, int chunk, int parts, const std::string& where) {
+            if (chunk == 1) {
+                plain[parts] = s;
+                return;
+            }
+            for (int k = 0; k < s.dimension; ++k) EXPECT_EQ(s.position[k], plain[parts].position[k]) << where << ": against the plain loop";
+            EXPECT_EQ(s.velocity[0], plain[parts].velocity[0]) << where << ": against the plain loop";
+            EXPECT_EQ(s.density, plain[parts].density) << where << ": against the plain loop";
+        };
         for (int chunk : {1, 32}) {
             const CaseState whole = stepped(made, p, 1, chunk, 20);
             EXPECT_GT(difference(whole, made.state, p).position, 1e-4) << what << ": the particles moved";
+            expectPlain(whole, chunk, 1, what + ", chunk " + std::to_string(chunk));
             for (int parts : {2, 8, 32}) {
                 const CaseState split = stepped(made, p, parts, chunk, 20);
+                expectPlain(split, chunk, parts, what + ", chunk " + std::to_string(chunk) + ", " + std::to_string(parts) + " shares");
                 const Difference d = difference(split, whole, p);
                 const std::string where = what + ", chunk " + std::to_string(chunk) + ", " + std::to_string(parts) + " shares";
                 EXPECT_LT(d.position, 1e-11) << where;
