@@ -104,7 +104,7 @@ std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double
             for (int d = 0; d < s.dimension; ++d) o << (d ? " " : "") << s.velocity[d][i];
             o << "), density " << s.density[i];
             const double top = code == guardBehindWall ? overTheTop(s, p, i) : std::numeric_limits<double>::quiet_NaN();
-            if (top == top)
+            if (!std::isnan(top))
                 o << ": above the wall particles beside it (their top at height " << top << " m), so over an open"
                   << " wall's top, not through it: spray; higher walls in system/sphMakeCaseDict keep it in";
         }

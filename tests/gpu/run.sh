@@ -76,6 +76,12 @@ case $mode in accuracy|compare|features|seedCounts|boundaries3D|kleefsman|timeTo
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
 bench() { local limit=$1; shift
   timeout "$limit" "$bin/sphBenchmark" "$@" -csv "$res/benchmark.csv" 2>&1 | tee -a "$log" | grep -vE "^$"; }
+# freshCase SOURCE DEST [BOUNDARY]: a copy of a case without its results (time directories, logs, series,
+# particleProperties), with `boundary BOUNDARY;` in its sphSchemes when given.
+freshCase() {
+  rm -rf "$2" && cp -r "$1" "$2" && rm -rf "$2"/[0-9]* "$2"/log.* "$2"/*.pvd "$2"/constant/particleProperties
+  [ -z "${3:-}" ] || sed -i "s/^boundary .*/boundary        $3;/" "$2/system/sphSchemes"
+}
 sr=tutorials/scottRussellWave2D
 db=tutorials/damBreak3D
 # -dp giving the seed's particle counts (fluid): 2D 1465, 3300, 5873, 21270; 3D 30976, then 250k, 1M, 4M.
@@ -162,7 +168,8 @@ retheory() { local name=$1 theory=$2
 kernelTimes() {
   command -v ncu > /dev/null || return 0
   say "where a step's time goes: every kernel of 10 steps (5 warm-up + 5), 3D 1M float ${*:-(default search)}"
-  local csv=$res/ncu_kernels$(basename "${KERNEL_CASE:-}").csv
+  local csv
+  csv=$res/ncu_kernels$(basename "${KERNEL_CASE:-}").csv
   timeout 60 ncu --clock-control none --csv --metrics gpu__time_duration.sum --kernel-name-base demangled \
     "$bin/sphBenchmark" -case "${KERNEL_CASE:-$db}" -dp 0.00423 -precision float -backend cuda -steps 5 "$@" > "$csv" 2>&1
   python3 tests/gpu/kernelTimes.py "$csv" 10 2>&1 | tee -a "$log"
@@ -172,7 +179,7 @@ kernelTimes() {
 # builds do not read ($plain, also for later rows).
 plain=/tmp/damBreak3D-plain
 compareBuilds() {
-  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
+  freshCase $db "$plain"
   removeFunctions "$plain/system/controlDict"
   compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
 }
@@ -253,9 +260,9 @@ if [ "$mode" = seedCounts ]; then
     for b in repulsive dummy; do
       for dp in ${SEED_DP:-0.0233 0.0158 0.0117 0.0062}; do
         run=/tmp/seed_${b}_${integrator}_$dp
-        rm -rf "$run" && cp -r $sr "$run" && rm -rf "$run"/[0-9]* "$run"/log.* "$run"/*.pvd "$run"/constant/particleProperties
+        freshCase $sr "$run" $b
         sed -i "s/^backend .*/backend         cuda;/; s/^precision .*/precision       float;/" "$run/system/controlDict"
-        sed -i "s/^boundary .*/boundary        $b;/; s/^integrator .*/integrator      $integrator;/" "$run/system/sphSchemes"
+        sed -i "s/^integrator .*/integrator      $integrator;/" "$run/system/sphSchemes"
         sed -i "s/min (-0.05 -0.05)/min (-0.1 -0.1)/; s/max (4.05 0.8)/max (4.1 0.8)/" "$run/system/sphMakeCaseDict"
         "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1 || { tail -3 "$run/log.sphMakeCase" | tee -a "$log"; continue; }
         start=$(date +%s%N)
@@ -331,7 +338,7 @@ fi
 # fluid) and SCALE_LIMIT (s, default 480) for a card or a call with less room.
 if [ "$mode" = scale ]; then
   say "scale: the dam break at dp ${SCALE_DP:-0.000572}, float, RK2, 100 steps"
-  rm -rf "$plain" && cp -r $db "$plain" && rm -rf "$plain"/[0-9]* "$plain"/log.* "$plain"/constant/particleProperties
+  freshCase $db "$plain"
   removeFunctions "$plain/system/controlDict"
   nvidia-smi --query-gpu=memory.used,memory.total --format=csv | tee -a "$log"
   start=$(date +%s)
@@ -396,8 +403,7 @@ if [ "$mode" = walls ]; then   # after the GPU tests: the walls' loops against t
   say "the walls' cost at 1M fluid, float, RK2, 200 steps: each carried variant (tests/gpu/packVariant) and this build"
   for kind in repulsive dummy mdbc; do
     c=/tmp/damBreak3D-$kind
-    rm -rf "$c" && cp -r $db "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
-    sed -i "s/^boundary .*/boundary        $kind;/" "$c/system/sphSchemes"
+    freshCase $db "$c" $kind
     # mdbc needs a density diffusion (NOTES), so its cost as a user runs it includes delta-SPH.
     [ $kind = mdbc ] && printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> "$c/system/sphSchemes"
     compareBase -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
@@ -419,8 +425,7 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
   bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   for kind in dummy mdbc; do
     c=/tmp/damBreak3D-$kind
-    rm -rf "$c" && cp -r $db "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
-    sed -i "s/^boundary .*/boundary        $kind;/" "$c/system/sphSchemes"
+    freshCase $db "$c" $kind
     bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200
   done
   # mdbc needs a density diffusion (NOTES), so its cost as a user runs it includes delta-SPH.
@@ -434,8 +439,8 @@ if [ "$mode" = boundaries ]; then   # after the GPU tests (GpuSchemes: every bou
   obs=tutorials/damBreakObstacle3D
   bench 60 -case $obs -backend cuda -precision float -steps 2000
   c=/tmp/obstacle-mdbc
-  rm -rf "$c" && cp -r $obs "$c" && rm -rf "$c"/[0-9]* "$c"/log.* "$c"/constant/particleProperties
-  sed -i "s/^boundary .*/boundary        mdbc;/; s/dummyCoeffs/mdbcCoeffs/" "$c/system/sphSchemes"
+  freshCase $obs "$c" mdbc
+  sed -i "s/dummyCoeffs/mdbcCoeffs/" "$c/system/sphSchemes"
   bench 60 -case "$c" -backend cuda -precision float -steps 2000
   # The cases' time directories stay in /tmp; their tables, CSVs and plots are copied into the results.
   keep() { mkdir -p "$res/boundaries" && cp /tmp/boundaries/*.txt /tmp/boundaries/*.csv /tmp/boundaries/*.png /tmp/boundaries/*.dat "$res/boundaries/" 2>/dev/null; }
@@ -457,8 +462,7 @@ if [ "$mode" = features ]; then
   compareBuilds
   say "boundaries at 1M fluid, float, 200 steps: repulsive (the tutorial) against dummy (the same case)"
   dummy=/tmp/damBreak3D-dummy
-  rm -rf "$dummy" && cp -r $db "$dummy" && rm -rf "$dummy"/[0-9]* "$dummy"/log.* "$dummy"/constant/particleProperties
-  sed -i "s/^boundary .*/boundary        dummy;/" "$dummy/system/sphSchemes"
+  freshCase $db "$dummy" dummy
   bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   bench 60 -case "$dummy" -dp 0.00423 -backend cuda -precision float -steps 200
   say "integrators at 1M fluid, float, 200 steps"
