@@ -22,6 +22,10 @@ if(SPH_HAVE_CUDA)
   target_compile_definitions(sphGpuTests PRIVATE
     SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(sphGpuTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
+  # A benchmark, not a test: what a scatter would cost a pair-once rates loop (NOTES; tests/gpu/run.sh scatter).
+  add_executable(sphScatterCost ${CMAKE_CURRENT_SOURCE_DIR}/gpu/scatter/scatterCost.cu)
+  target_compile_options(sphScatterCost PRIVATE --prec-div=false --prec-sqrt=false --ftz=true)
+  target_link_libraries(sphScatterCost PRIVATE CUDA::cudart)
 endif()
 
 # The stress suite's small versions (tests/stress/runStress ci): short runs that must stay stable.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 #include "core/FatalError.H"
 #include "core/Math.H"
 #include "core/Vec.H"
@@ -83,6 +84,42 @@ struct CellGrid {
         coords(x, c);
         for (int d = 0; d < Dim; ++d) c[d] = c[d] < 0 ? 0 : (c[d] >= n[d] ? n[d] - 1 : c[d]);
         return linear(c);
+    }
+
+    // For particles that never move in the grid (the walls', a body's in its own frame): a flag a cell, set where a
+    // particle lies within reach cells of it, so that a query from an unflagged cell can be skipped (mayFind).
+    // cellStart as above, on the host.
+    std::vector<unsigned char> occupiedAround(const int* cellStart) const {
+        std::vector<unsigned char> flag(cellCount(), 0);
+        int c[Dim], k[Dim];
+        for (int cell = 0; cell < cellCount(); ++cell) {
+            if (cellStart[cell + 1] == cellStart[cell]) continue;
+            decode(cell, c);
+            const int zSpan = Dim == 3 ? reach : 0;
+            for (int dz = -zSpan; dz <= zSpan; ++dz)
+                for (int dy = -reach; dy <= reach; ++dy)
+                    for (int dx = -reach; dx <= reach; ++dx) {
+                        k[0] = c[0] + dx;
+                        k[1] = c[1] + dy;
+                        if (Dim == 3) k[Dim - 1] = c[Dim - 1] + dz;
+                        bool inside = true;
+                        for (int d = 0; d < Dim; ++d) inside = inside && k[d] >= 0 && k[d] < n[d];
+                        if (inside) flag[linear(k)] = 1;
+                    }
+        }
+        return flag;
+    }
+
+    // False where a neighbour query from cell coordinates c (in the grid or not) can find nothing, by the flags of
+    // occupiedAround: c more than reach cells outside the grid, or the grid's cell nearest c unflagged (a query
+    // from just outside the grid visits a part of that cell's neighbourhood).
+    SPH_HD SPH_INLINE bool mayFind(const int* c, const unsigned char* occupied) const {
+        int k[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            if (c[d] < -reach || c[d] >= n[d] + reach) return false;
+            k[d] = c[d] < 0 ? 0 : (c[d] >= n[d] ? n[d] - 1 : c[d]);
+        }
+        return occupied[linear(k)] != 0;
     }
 
     // The rows of cells a neighbour query visits: 2 reach + 1 in 2D, (2 reach + 1)^2 in 3D.

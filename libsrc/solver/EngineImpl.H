@@ -487,7 +487,7 @@ public:
     std::size_t deviceBytes() const override {
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
-                            behindWall_.bytes() + solidCellStart_.bytes() + wallRho_.bytes() + wallP_.bytes() +
+                            behindWall_.bytes() + solidCellStart_.bytes() + solidOccupied_.bytes() + wallRho_.bytes() + wallP_.bytes() +
                             wallC_.bytes() + solidDepth_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x0_[d].bytes() + u0_[d].bytes() + uPrevious_[d].bytes() + a_[d].bytes() +
@@ -502,7 +502,7 @@ public:
         const double fluidCells = gridCells(p, p.cellsPerSupport), wallCells = gridCells(p, 1);
         return fluid * bytesPerFluidParticle(integratorTraits(typeIndex<Integrators>(p.integrator)).keepsPreviousState) +
                solid * bytesPerBoundaryParticle() +
-               (fluidCells + 1 + wallCells + 1) * sizeof(int) + B::SortScratch::bytesFor(fluid, fluidCells) +
+               (fluidCells + 1 + wallCells + 1) * sizeof(int) + wallCells * sizeof(unsigned char) + B::SortScratch::bytesFor(fluid, fluidCells) +
                wordCount * sizeof(Real);
     }
 
@@ -613,6 +613,7 @@ private:
         solidHost_ = CaseState();
         solidPatch_.resize(0);
         std::vector<int> groupCellStart;
+        std::vector<unsigned char> groupOccupied;
         SolidView<Real, Dim> view{};
         view.groups = groups;
         for (int group = 0; group < groups; ++group) {
@@ -649,6 +650,9 @@ private:
             groupFirst_[group] = offset;
             groupCount_[group] = static_cast<int>(members.size());
             for (int c = 0; c <= cells; ++c) groupCellStart.push_back(offset + start.data()[c]);
+            occupiedOffsets_[group] = groupOccupied.size();
+            const std::vector<unsigned char> occupied = grid.occupiedAround(start.data());
+            groupOccupied.insert(groupOccupied.end(), occupied.begin(), occupied.end());
             view.group[group].grid = grid;
             view.group[group].displacement = Vec<Real, Dim>::zero();
             view.group[group].velocity = Vec<Real, Dim>::zero();
@@ -660,6 +664,7 @@ private:
             view.normal[d] = solidNormal_[d].data();
         }
         B::upload(solidCellStart_, groupCellStart);
+        B::upload(solidOccupied_, groupOccupied);
         if constexpr (S::Boundary::ghostNodes) {
             // A particle with no depth would be its own ghost node: a case made before the depths were written.
             for (double depth : solidHost_.solidDepth)
@@ -681,7 +686,10 @@ private:
                 view.wallU[d] = wallU_[d].data();
             }
         }
-        for (int group = 0; group < groups; ++group) view.group[group].cellStart = solidCellStart_.data() + groupOffsets_[group];
+        for (int group = 0; group < groups; ++group) {
+            view.group[group].cellStart = solidCellStart_.data() + groupOffsets_[group];
+            view.group[group].occupiedAround = solidOccupied_.data() + occupiedOffsets_[group];
+        }
         solidView_ = view;
     }
 
@@ -750,7 +758,9 @@ private:
 
     Array<Real> solidX_[Dim], solidNormal_[Dim];
     Array<int> solidCellStart_;
+    Array<unsigned char> solidOccupied_;
     int groupOffsets_[maxSolidGroups] = {};
+    std::size_t occupiedOffsets_[maxSolidGroups] = {};
     int groupFirst_[maxSolidGroups] = {}, groupCount_[maxSolidGroups] = {};   // each group's boundary particles
     Array<Real> wallRho_, wallP_, wallC_, wallU_[Dim];   // a boundary kind that carries pressure: their state
     Array<Real> solidDepth_;   // a boundary kind with ghost nodes: each boundary particle's depth (CaseState)

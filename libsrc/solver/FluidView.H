@@ -69,6 +69,7 @@ template <class Real, int Dim>
 struct SolidGroupView {
     CellGrid<Real, Dim> grid;
     const int* cellStart;
+    const unsigned char* occupiedAround;   // CellGrid::occupiedAround: a fluid particle far from the group skips it
     Vec<Real, Dim> displacement;
     Vec<Real, Dim> velocity;
 };

@@ -47,6 +47,8 @@ SPH_HD SPH_INLINE void forEachBoundaryNeighbour(const SolidView<Real, Dim>& s, c
         const Vec<Real, Dim> ug = withBodies ? u - group.velocity : u;
         int cg[Dim];
         group.grid.coords(xg, cg);
+        // Most of a large scene's fluid is far from every wall: one flag instead of the loop's empty rows.
+        if (!group.grid.mayFind(cg, group.occupiedAround)) continue;
         group.grid.forNeighbourRanges(cg, group.cellStart, [&](int begin, int end) {
             if constexpr (Wall::carriesPressure) {
                 if (chunk > 1) {

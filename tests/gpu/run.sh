@@ -12,7 +12,8 @@
 #   compare:  a change against earlier builds (build-gpu-variants/*.tar.xz): every build's 3D float 1M (RK2 and
 #             Verlet) and 2D 21881 rows, whether each build's library gives this one's results bit for bit, the GPU
 #             and application tests, the other builds' float GPU tests, every build's 3D
-#             float 4M and double 1M rows, and this build's kernel times (about 3-5 min with 5 variants);
+#             float 4M and double 1M rows, and this build's kernel times (about 3-5 min with 5 variants), and what a
+#             scatter would cost a pair-once loop (sphScatterCost);
 #   stress:   runStress full on the GPU;
 #   features: the builds against each other (3D float 1M), the repulsive and dummy boundaries and RK2 and Verlet at
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
@@ -276,11 +277,18 @@ if [ "$mode" = validate ]; then   # a call with about 4 minutes: the GPU tests, 
   exit 0
 fi
 
+# scatterCost: what a rates loop that evaluates each pair once would pay for its scatter (sphScatterCost, NOTES).
+scatterCost() {
+  [ -x "$bin/sphScatterCost" ] || return 0
+  say "each pair once: the scatter's cost on a lattice (sphScatterCost 100 159)"
+  timeout 60 "$bin/sphScatterCost" 100 159 2>&1 | tee -a "$log" "$res/scatterCost.txt"
+}
 if [ "$mode" = compare ]; then   # the target's row and the launch-bound 2D row first
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   compareBase -case $sr -dp 0.0062 -backend cuda -steps 1000
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200 -integrator verlet
   sameResults
+  scatterCost
   gpuTests
   appTests
   baseTests

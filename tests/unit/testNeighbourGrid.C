@@ -182,3 +182,58 @@ TEST(NeighbourGrid, TooManyCellsIsAClearError) {
     EXPECT_EQ(wide.cellCount(), wide.n[0] * wide.n[1] * wide.n[2]);
     EXPECT_GT(wide.cellCount(), 400000000);
 }
+
+// The skip of a group far from a fluid particle (solver/Rates.H, forEachBoundaryNeighbour): mayFind is false exactly
+// where the query would visit no particle for query cells inside the grid, and never false where it would visit one
+// for cells up to three outside it (there it looks at the nearest cell inside), with
+// particles in a few clusters (walls: most cells of the grid have none around them).
+template <int Dim>
+void checkMayFind(int cellsPerSupport) {
+    std::mt19937 rng(11 + Dim + cellsPerSupport);
+    std::uniform_real_distribution<double> uniform(0, 1), spread(-0.03, 0.03);
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(lo, hi, 0.08, cellsPerSupport);
+    std::vector<int> cell;
+    for (int cluster = 0; cluster < 4; ++cluster) {
+        Vec<double, Dim> centre;
+        for (int d = 0; d < Dim; ++d) centre[d] = uniform(rng);
+        for (int k = 0; k < 20; ++k) {
+            Vec<double, Dim> x = centre;
+            for (int d = 0; d < Dim; ++d) x[d] += spread(rng);
+            cell.push_back(grid.clampedIndex(x));
+        }
+    }
+    HostBackend::Array<int> order, cellStart;
+    HostBackend::sortByKey(static_cast<int>(cell.size()), grid.cellCount(), cell.data(), order, cellStart);
+    const std::vector<unsigned char> occupied = grid.occupiedAround(cellStart.data());
+    ASSERT_EQ(occupied.size(), std::size_t(grid.cellCount()));
+    int queries = 0, skipped = 0;
+    int c[Dim];
+    const int zLo = Dim == 3 ? -3 : 0, zHi = Dim == 3 ? grid.n[Dim - 1] + 3 : 1;
+    for (int z = zLo; z < zHi; ++z)
+        for (int y = -3; y < grid.n[1] + 3; ++y)
+            for (int x = -3; x < grid.n[0] + 3; ++x) {
+                c[0] = x;
+                c[1] = y;
+                if (Dim == 3) c[Dim - 1] = z;
+                int visited = 0;
+                grid.forNeighbourRanges(c, cellStart.data(), [&](int begin, int end) { visited += end - begin; });
+                const bool may = grid.mayFind(c, occupied.data());
+                bool inside = true;
+                for (int d = 0; d < Dim; ++d) inside = inside && c[d] >= 0 && c[d] < grid.n[d];
+                // Inside the grid exactly; outside, never a skip that loses a particle.
+                if (inside) ASSERT_EQ(may, visited > 0) << "cell " << x << " " << y << " " << (Dim == 3 ? z : 0);
+                else if (!may) ASSERT_EQ(visited, 0) << "cell " << x << " " << y << " " << (Dim == 3 ? z : 0);
+                ++queries;
+                skipped += !may;
+            }
+    EXPECT_GT(skipped, queries / 2);   // the clusters leave most of the grid empty: the test is not vacuous
+    EXPECT_LT(skipped, queries);
+}
+
+TEST(NeighbourGrid, MayFindIsFalseExactlyWhereAQueryFindsNothing) {
+    checkMayFind<2>(1);
+    checkMayFind<2>(2);
+    checkMayFind<3>(1);
+    checkMayFind<3>(2);
+}
