@@ -90,7 +90,7 @@ struct HostBackend {
     static long long residentThreads() { return 0; }   // the host splits no particle's work over threads
 
     template <class T>
-    static void zero(Array<T>& a, std::size_t first, std::size_t count) { std::fill_n(a.data() + first, count, T(0)); }
+    static void zero(Array<T>& a, std::size_t first, std::size_t count) { std::fill_n(a.data() + first, count, T{}); }
 
     // Host memory a copy from the device may land in without a wait (pinned on the device backend).
     template <class T>

@@ -153,7 +153,7 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
     p.integrator = readSelection<Integrators>(dict, "integrator", "", p, p.integratorCoeffs);
     if (dict.found("neighbourSearch")) {
         const Dictionary& search = dict.subDict("neighbourSearch");
-        search.checkKeys({"cellsPerSupport", "chunk", "rows", "threadsPerParticle"});
+        search.checkKeys({"cellsPerSupport", "chunk", "rows", "threadsPerParticle", "pairs"});
         const long cells = search.integer("cellsPerSupport", p.cellsPerSupport);
         if (cells != 1 && cells != 2) search.fail("cellsPerSupport", "expected 1 or 2, got " + std::to_string(cells));
         p.cellsPerSupport = static_cast<int>(cells);
@@ -163,6 +163,7 @@ void readSchemes(const std::string& caseDir, PhysicsParameters& p) {
                                      std::to_string(chunk));
         p.neighbourChunk = static_cast<int>(chunk);
         if (search.found("rows")) p.cutRows = cutRowsFromWord(search.word("rows", {rowsWords[0], rowsWords[1]}));
+        if (search.found("pairs")) p.pairsOnce = pairsOnceFromWord(search.word("pairs", {pairsWords[0], pairsWords[1]})) == 1;
         const long threads = search.integer("threadsPerParticle", p.threadsPerParticle);
         if (!validThreadsPerParticle(threads))
             search.fail("threadsPerParticle", "expected 0 (the backend's choice) or a power of two up to " +

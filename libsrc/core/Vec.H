@@ -32,6 +32,11 @@ SPH_HD SPH_INLINE Vec<Real, Dim> operator+(Vec<Real, Dim> a, const Vec<Real, Dim
 template <class Real, int Dim>
 SPH_HD SPH_INLINE Vec<Real, Dim> operator-(Vec<Real, Dim> a, const Vec<Real, Dim>& b) { return a -= b; }
 template <class Real, int Dim>
+SPH_HD SPH_INLINE Vec<Real, Dim> operator-(Vec<Real, Dim> a) {
+    for (int d = 0; d < Dim; ++d) a.c[d] = -a.c[d];
+    return a;
+}
+template <class Real, int Dim>
 SPH_HD SPH_INLINE Vec<Real, Dim> operator*(Real s, Vec<Real, Dim> a) {
     for (int d = 0; d < Dim; ++d) a.c[d] *= s;
     return a;

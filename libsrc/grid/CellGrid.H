@@ -86,6 +86,32 @@ struct CellGrid {
         return linear(c);
     }
 
+    // The half of forNeighbourRanges' ranges that holds each of its pairs once (each pair evaluated once,
+    // solver/PairOnceRates.H): the rows after the query's own in its order (z, then y), and in the query's own row the
+    // candidates after `self`, the query particle's sorted index (c its cell: the particles are sorted by cell).
+    // forNeighbourRanges finds a pair from both of its particles (the rows are symmetric, full rows only); this finds
+    // it from the one whose partner lies in a later row, or later in the same row.
+    template <class Visit>
+    SPH_HD SPH_INLINE void forLaterNeighbourRanges(const int* c, const int* cellStart, int self, Visit&& visit) const {
+        const int xLo = c[0] - reach < 0 ? 0 : c[0] - reach;
+        const int xHi = c[0] + reach >= n[0] ? n[0] - 1 : c[0] + reach;
+        if (xLo > xHi) return;
+        const int zOwn = Dim == 3 ? c[Dim - 1] : 0, zHi = Dim == 3 ? c[Dim - 1] + reach : 0;
+        for (int z = zOwn; z <= zHi; ++z) {
+            if (Dim == 3 && z >= n[Dim - 1]) break;
+            for (int y = z == zOwn ? c[1] : c[1] - reach; y <= c[1] + reach; ++y) {
+                if (y < 0 || y >= n[1]) continue;
+                int row[Dim];
+                row[0] = xLo;
+                row[1] = y;
+                if (Dim == 3) row[Dim - 1] = z;
+                const int first = linear(row);
+                const int end = cellStart[first + (xHi - xLo) + 1];
+                visit(z == zOwn && y == c[1] ? self + 1 : cellStart[first], end);
+            }
+        }
+    }
+
     // For particles that never move in the grid (the walls', a body's in its own frame): a flag a cell, set where a
     // particle lies within reach cells of it, so that a query from an unflagged cell can be skipped (mayFind).
     // cellStart as above, on the host.

@@ -38,19 +38,47 @@ struct FluidPair {
     template <bool withDiffusion = true>
     SPH_HD SPH_INLINE void accumulate(const Particle& i, const Particle& j, const Vec<Real, Dim>& rij, Real r2,
                                       Real& densitySum, Real& diffusionSum, Vec<Real, Dim>& acceleration) const {
+        Real unusedDensity = Real(0), unusedDiffusion = Real(0);
+        Vec<Real, Dim> unusedAcceleration = Vec<Real, Dim>::zero();
+        terms<withDiffusion, false>(i, j, rij, r2, densitySum, diffusionSum, acceleration, unusedDensity, unusedDiffusion,
+                                    unusedAcceleration);
+    }
+
+    // The pair's contributions to both particles' rates at once (each pair evaluated once, solver/PairOnceRates.H):
+    // i's as accumulate gives them, and j's, the same terms seen from j (its volume m/rho_i, r_ji = -r_ij).
+    SPH_HD SPH_INLINE void accumulateBoth(const Particle& i, const Particle& j, const Vec<Real, Dim>& rij, Real r2,
+                                          Real& densityI, Real& diffusionI, Vec<Real, Dim>& accelerationI, Real& densityJ,
+                                          Real& diffusionJ, Vec<Real, Dim>& accelerationJ) const {
+        terms<true, true>(i, j, rij, r2, densityI, diffusionI, accelerationI, densityJ, diffusionJ, accelerationJ);
+    }
+
+private:
+    template <bool withDiffusion, bool forJ>
+    SPH_HD SPH_INLINE void terms(const Particle& i, const Particle& j, const Vec<Real, Dim>& rij, Real r2, Real& densityI,
+                                 Real& diffusionI, Vec<Real, Dim>& accelerationI, Real& densityJ, Real& diffusionJ,
+                                 Vec<Real, Dim>& accelerationJ) const {
         // One division per pair where the formulas have five: divisions dominate the pair's instruction
         // count on a GPU. 1/rho_i does not depend on j (the compiler hoists it out of the neighbour loop),
         // and every product stays symmetric in i and j, so the momentum exchange still cancels exactly.
         const Real F = kernel.gradFactor(r2);  // grad_i W_ij = r_ij F
         const Vec<Real, Dim> uij = i.u - j.u;
         const Real ur = dot(uij, rij);
-        const Real invRhoJ = Real(1) / j.rho;
+        const Real invRhoI = Real(1) / i.rho, invRhoJ = Real(1) / j.rho;
         const Real volumeF = mass * F * invRhoJ;
-        densitySum += ur * volumeF;
-        if constexpr (withDiffusion) diffusion.add(i, j, rij, volumeF, diffusionSum);
-        const Real coefficient = viscosity.withPressureTerm((i.p + j.p) * ((Real(1) / i.rho) * invRhoJ), i, j, ur, r2);
-        acceleration -= (mass * coefficient * F) * rij;
-        viscosity.addVelocityTerm(i, j, uij, r2, F, mass, acceleration);
+        densityI += ur * volumeF;
+        if constexpr (withDiffusion) diffusion.add(i, j, rij, volumeF, diffusionI);
+        const Real coefficient = viscosity.withPressureTerm((i.p + j.p) * (invRhoI * invRhoJ), i, j, ur, r2);
+        const Real push = mass * coefficient * F;
+        accelerationI -= push * rij;
+        viscosity.addVelocityTerm(i, j, uij, r2, F, mass, accelerationI);
+        if constexpr (forJ) {
+            // (u_j - u_i) . r_ji = ur, grad_j W_ji = -r_ij F: every factor but j's volume is the pair's.
+            const Real volumeFI = mass * F * invRhoI;
+            densityJ += ur * volumeFI;
+            if constexpr (withDiffusion) diffusion.add(j, i, -rij, volumeFI, diffusionJ);
+            accelerationJ += push * rij;
+            viscosity.addVelocityTerm(j, i, -uij, r2, F, mass, accelerationJ);
+        }
     }
 };
 

@@ -131,14 +131,14 @@ int runBenchmark(const BenchmarkOptions& o) {
     const std::string device = cudaDeviceCount() > 0 ? cudaDeviceName() : "none";
     std::cout << "sphBenchmark: " << caseDir << ", " << o.steps << " timed steps per row\n"
               << "CPU cores: " << omp_get_num_procs() << "   CUDA device: " << device << "\n\n";
-    const char* head = "%-8s %2s %9s %9s %-6s %-5s %-11s %3s %3s %3s %6s %3s %8s %9s %11s %9s %10s %8s\n";
+    const char* head = "%-8s %2s %9s %9s %-6s %-5s %-11s %3s %3s %3s %6s %5s %3s %8s %9s %11s %9s %10s %8s\n";
     std::ofstream csv;
     if (!o.csv.empty()) {
         const bool fresh = !std::ifstream(o.csv).good();
         csv.open(o.csv, std::ios::app);
         if (!csv) throw FatalError("cannot write " + o.csv);
         if (fresh)
-            csv << "case,dimension,dp,fluid,total,precision,backend,integrator,threads,cells_per_support,chunk,rows,threads_per_particle,steps,wall_s,ms_per_step,particle_steps_per_s,"
+            csv << "case,dimension,dp,fluid,total,precision,backend,integrator,threads,cells_per_support,chunk,rows,pairs,threads_per_particle,steps,wall_s,ms_per_step,particle_steps_per_s,"
                    "ms_per_step_per_Mparticle,interactions_per_evaluation,interactions_per_s,bytes_per_particle,device\n";
     }
     const std::string name = std::filesystem::path(std::filesystem::absolute(caseDir)).lexically_normal().filename().string();
@@ -157,6 +157,7 @@ int runBenchmark(const BenchmarkOptions& o) {
         const std::vector<int> cellChoices = o.cellsPerSupport.empty() ? std::vector<int>{p.cellsPerSupport} : o.cellsPerSupport;
         const std::vector<int> chunkChoices = o.chunks.empty() ? std::vector<int>{p.neighbourChunk} : o.chunks;
         const std::vector<int> rowChoices = o.cutRows.empty() ? std::vector<int>{p.cutRows} : o.cutRows;
+        const std::vector<int> pairsChoices = o.pairsOnce.empty() ? std::vector<int>{p.pairsOnce ? 1 : 0} : o.pairsOnce;
         const std::vector<int> splitChoices = o.threadsPerParticle.empty() ? std::vector<int>{p.threadsPerParticle} : o.threadsPerParticle;
         for (int t : splitChoices)
             if (!validThreadsPerParticle(t))
@@ -179,10 +180,10 @@ int runBenchmark(const BenchmarkOptions& o) {
                     stride > 1 ? (" (1 in " + std::to_string(stride) + " fluid particles', times " + std::to_string(stride) + ")").c_str() : "",
                     peakGiB());
         // The table's header after each spacing's set-up line, so that the rows follow their header.
-        std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "tpp", "wall_s", "ms/step",
+        std::printf(head, "case", "D", "fluid", "total", "prec", "back", "integrator", "thr", "cps", "chk", "rows", "pairs", "tpp", "wall_s", "ms/step",
                     "ptcl-step/s", "ms/step/M", "pairs/s", "B/ptcl");
         const std::vector<std::string> integratorChoices = o.integrators.empty() ? std::vector<std::string>{p.integrator} : o.integrators;
-        struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, split, threads; };
+        struct Row { std::string backend, precision, integrator; int cells, chunk, cutRows, pairsOnce, split, threads; };
         std::vector<Row> rows;
         for (const std::string& backendName : backends)
             for (const std::string& precision : o.precisions)
@@ -190,15 +191,17 @@ int runBenchmark(const BenchmarkOptions& o) {
                     for (int cells : cellChoices)
                         for (int chunk : chunkChoices)
                             for (int cut : rowChoices)
-                                for (int split : splitChoices)
-                                    for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
-                                        rows.push_back({backendName, precision, integrator, cells, chunk, cut, split, t});
+                                for (int once : pairsChoices)
+                                    for (int split : splitChoices)
+                                        for (int t : backendName == "cpu" ? threads : std::vector<int>{0})
+                                            rows.push_back({backendName, precision, integrator, cells, chunk, cut, once, split, t});
         for (const Row& row : rows) {
             p.integrator = row.integrator;
             p.cellsPerSupport = row.cells;
             p.neighbourChunk = row.chunk;
             p.cutRows = row.cutRows;
             p.threadsPerParticle = row.split;
+            p.pairsOnce = row.pairsOnce == 1;
             if (row.threads > 0) omp_set_num_threads(row.threads);
             const Backend backend = row.backend == "cuda" ? Backend::cuda : Backend::cpu;
             auto engine = makeEngine(backend, row.precision == "float" ? 4 : 8, p);
@@ -215,15 +218,16 @@ int runBenchmark(const BenchmarkOptions& o) {
             const double bytes = double(engine->deviceBytes()) / total;
             const char* rowsName = row.cutRows < 0 ? "-" : rowsWords[row.cutRows];
             const int split = engine->threadsPerParticle();
-            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %-11.11s %3d %3d %3d %6s %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
+            const char* pairsName = pairsWords[row.pairsOnce];
+            std::printf("%-8.8s %2d %9zu %9zu %-6s %-5s %-11.11s %3d %3d %3d %6s %5s %3d %8.3f %9.3f %11.4g %9.3f %10.4g %8.1f\n", name.c_str(),
                         p.dimension, nf, total, row.precision.c_str(), row.backend.c_str(), row.integrator.c_str(), row.threads, row.cells,
-                        row.chunk, rowsName, split, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
+                        row.chunk, rowsName, pairsName, split, wall, msStep, pps, msStep / (total / 1e6), pairsPerSecond, bytes);
             if (uploadSeconds > 0.5)   // a large case: what its loading cost
                 std::printf("  (loaded in %.2f s, host memory peak %.2f GiB)\n", uploadSeconds, peakGiB());
             std::fflush(stdout);
             if (csv)
                 csv << name << "," << p.dimension << "," << p.dp << "," << nf << "," << total << "," << row.precision << ","
-                    << row.backend << "," << row.integrator << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << split << "," << o.steps << ","
+                    << row.backend << "," << row.integrator << "," << row.threads << "," << row.cells << "," << row.chunk << "," << rowsName << "," << pairsName << "," << split << "," << o.steps << ","
                     << wall << "," << msStep << "," << pps << "," << msStep / (total / 1e6) << "," << interactions << ","
                     << pairsPerSecond << "," << bytes << ",\"" << (backend == Backend::cuda ? device : "cpu") << "\"\n";
         }

@@ -18,6 +18,7 @@ struct BenchmarkOptions {
     std::vector<int> chunks;                // rates-loop candidate chunk; empty: the case's sphSchemes
     std::vector<int> cutRows;               // 0 full rows, 1 rows cut to the support sphere; empty: sphSchemes
     std::vector<int> threadsPerParticle;    // threads sharing a particle's rates (0 the backend's); empty: sphSchemes
+    std::vector<int> pairsOnce;             // 0 each pair from both particles, 1 once; empty: sphSchemes
     std::vector<std::string> integrators;   // empty: the case's sphSchemes (a scene: rungeKutta2 and verlet)
     std::string scene;                      // non-empty: runSceneBenchmark's scene instead of the case
     int steps = 200;

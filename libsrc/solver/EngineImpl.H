@@ -17,6 +17,7 @@
 #include "backends/Combinators.H"
 #include "integrators/Integrators.H"
 #include "solver/Guards.H"
+#include "solver/PairOnceRates.H"
 #include "solver/Rates.H"
 #include "solver/Sampling.H"
 #include "solver/SortFunctors.H"
@@ -479,7 +480,8 @@ public:
           << S::Kernel::name << ", viscosity " << S::Viscosity::name << ", density diffusion " << S::Diffusion::name
           << ", boundary " << S::Boundary::name << ", " << params_.integrator << ", " << params_.bodies.size()
           << " moving bod" << (params_.bodies.size() == 1 ? "y" : "ies");
-        if (threadsPerParticle_ > 1) o << ", rates on " << threadsPerParticle_ << " threads a particle";
+        if (params_.pairsOnce) o << ", each pair once";
+        else if (threadsPerParticle_ > 1) o << ", rates on " << threadsPerParticle_ << " threads a particle";
         return o.str();
     }
     int threadsPerParticle() const override { return threadsPerParticle_; }
@@ -487,7 +489,8 @@ public:
     std::size_t deviceBytes() const override {
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
                             id_.bytes() + idSpare_.bytes() + cell_.bytes() + order_.bytes() + cellStart_.bytes() +
-                            behindWall_.bytes() + solidCellStart_.bytes() + solidOccupied_.bytes() + wallRho_.bytes() + wallP_.bytes() +
+                            behindWall_.bytes() + solidCellStart_.bytes() + solidOccupied_.bytes() + pairSums_.bytes() +
+                            pairDiffusion_.bytes() + wallRho_.bytes() + wallP_.bytes() +
                             wallC_.bytes() + solidDepth_.bytes();
         for (int d = 0; d < Dim; ++d)
             bytes += x0_[d].bytes() + u0_[d].bytes() + uPrevious_[d].bytes() + a_[d].bytes() +
@@ -589,6 +592,8 @@ private:
     // The rates with the CFL maxima into their words (backends' max2IntoSplit, each particle's sums split over
     // threadsPerParticle_ threads): the kernel without the body loop where the scene has no bodies (solver/Rates.H,
     // withBodies).
+    // Each pair once (params_.pairsOnce, solver/PairOnceRates.H): the sums zeroed, the pairs with their atomics, then
+    // the rates from the sums with the maxima; one thread a particle.
     void launchRates(const SolidView<Real, Dim>& solids, const Real* earlierGuard) {
         const auto launch = [&](auto withBodies) {
             const EvaluateRates<Real, Dim, S, decltype(withBodies)::value> rates{
@@ -596,6 +601,21 @@ private:
                 Real(params_.supportRadius() * params_.supportRadius()), gravity_,
                 params_.neighbourChunk > 0 ? params_.neighbourChunk : B::neighbourChunk,
                 params_.cutRows >= 0 ? params_.cutRows == 1 : B::cutRows};
+            if (params_.pairsOnce) {
+                using Sums = PairSums<Real, Dim, S>;
+                if (pairSums_.size() < std::size_t(n_)) {
+                    pairSums_.resize(n_ + n_ / 8);   // room for a decomposed run's changing count
+                    if constexpr (!Sums::diffusionInRecord && Sums::withDiffusion) pairDiffusion_.resize(n_ + n_ / 8);
+                }
+                B::zero(pairSums_, 0, n_);
+                if constexpr (!Sums::diffusionInRecord && Sums::withDiffusion) B::zero(pairDiffusion_, 0, n_);
+                const Sums sums{pairSums_.data(), pairDiffusion_.data()};
+                B::forEach(n_, unlessFailed(PairOnceRates<Real, Dim, S, decltype(withBodies)::value>{rates, sums}, earlierGuard));
+                B::max2Into(n_, thenReduce(unlessFailed(FinishPairRates<Real, Dim, S>{view(), sums, gravity_}, earlierGuard),
+                                           SignalAndAcceleration<Real, Dim>{view(), decomposed_}),
+                            words_.data() + maximaWord);
+                return;
+            }
             B::max2IntoSplit(n_, threadsPerParticle_, splitThenReduce(rates, SignalAndAcceleration<Real, Dim>{view(), decomposed_}, earlierGuard),
                              words_.data() + maximaWord);
         };
@@ -759,6 +779,8 @@ private:
     Array<Real> solidX_[Dim], solidNormal_[Dim];
     Array<int> solidCellStart_;
     Array<unsigned char> solidOccupied_;
+    Array<Packed4<Real>> pairSums_;   // each pair once: the sums of each particle (solver/PairOnceRates.H)
+    Array<Real> pairDiffusion_;       // and in 3D their density diffusion
     int groupOffsets_[maxSolidGroups] = {};
     std::size_t occupiedOffsets_[maxSolidGroups] = {};
     int groupFirst_[maxSolidGroups] = {}, groupCount_[maxSolidGroups] = {};   // each group's boundary particles

@@ -14,6 +14,10 @@ constexpr int maxNeighbourChunk = 32;   // the bits of the rates loop's candidat
 // The words of neighbourSearch.rows (and sphBenchmark -rows), indexed by PhysicsParameters::cutRows.
 constexpr const char* rowsWords[2] = {"full", "sphere"};
 inline int cutRowsFromWord(const std::string& word) { return word == rowsWords[1] ? 1 : word == rowsWords[0] ? 0 : -1; }
+// The words of neighbourSearch.pairs (and sphBenchmark -pairs): each pair from both its particles (bit for bit
+// repeatable, the default), or once (solver/PairOnceRates.H).
+constexpr const char* pairsWords[2] = {"twice", "once"};
+inline int pairsOnceFromWord(const std::string& word) { return word == pairsWords[1] ? 1 : word == pairsWords[0] ? 0 : -1; }
 
 // A named part of the fixed boundary (sphMakeCaseDict's walls and solids, in their order): its particles are the
 // solid ids startId .. startId + particles - 1 (sphMakeCase numbers each part's particles together, and the ids
@@ -64,6 +68,7 @@ struct PhysicsParameters {
                                          // -1 the backend's best (NOTES: benchmarks)
     int threadsPerParticle = 0;          // threads that share a particle's rates: a power of two up to 32, 0 the
                                          // backend's choice by the fluid count (NOTES: threads per particle)
+    bool pairsOnce = false;              // each pair evaluated once, its partner's share by atomics (NOTES: each pair once)
 
     double soundSpeed() const;          // c0 = sqrt(gamma P0 / rho0)
     double supportRadius() const { return 2 * h; }

@@ -128,12 +128,17 @@ struct EvaluateRates {
             });
         }, cutRows, pi.x);
 
+        sum.behind = addWalls(pi, sum.density, sum.acceleration, part, parts);
+        return sum;
+    }
+
+    // The boundary particles' share of particle i's sums (share `part` of `parts`); true where i is behind a wall.
+    SPH_HD SPH_INLINE bool addWalls(const Particle& pi, Real& density, Vec<Real, Dim>& acceleration, int part, int parts) const {
         bool behind = false;
         forEachBoundaryNeighbour<withBodies>(s, wall, pi.x, pi.u, [&](int, const Vec<Real, Dim>& xg, const Vec<Real, Dim>& ug, Real depthEps, int k) {
-            behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, sum.density, sum.acceleration);
+            behind |= wall.interact(pair, pi, xg, ug, s, k, depthEps, density, acceleration);
         }, part, parts, chunk);
-        sum.behind = behind;
-        return sum;
+        return behind;
     }
 
     SPH_HD void finish(int i, const Partial& sum) const {

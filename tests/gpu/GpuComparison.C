@@ -41,7 +41,8 @@ MadeCase tutorialCase(const std::string& tutorial, double dp) {
     return made;
 }
 
-FieldError cpuAgainstGpu(MadeCase made, int precisionBytes, int steps, bool decomposed, int gpuCutRows) {
+FieldError cpuAgainstGpu(MadeCase made, int precisionBytes, int steps, bool decomposed,
+                         const std::function<void(PhysicsParameters&)>& onDevice) {
     if (decomposed) {
         const double middle = 0.5 * (made.parameters.domainMin[0] + made.parameters.domainMax[0]);
         for (std::size_t i = 0; i < made.state.fluidCount(); ++i)
@@ -52,7 +53,7 @@ FieldError cpuAgainstGpu(MadeCase made, int precisionBytes, int steps, bool deco
     control.maxDeltaT = 2e-5;  // the same dt on both sides (below the CFL limit), so trajectories compare
     for (auto [backend, state] : {std::pair{Backend::cpu, &cpu}, std::pair{Backend::cuda, &gpu}}) {
         PhysicsParameters p = made.parameters;
-        if (backend == Backend::cuda) p.cutRows = gpuCutRows;
+        if (backend == Backend::cuda && onDevice) onDevice(p);
         auto engine = makeEngine(backend, precisionBytes, p);
         engine->upload(*state);
         if (decomposed) engine->setDecomposed([](double&, double&) {});

@@ -1,6 +1,7 @@
 // CPU against GPU on the same input, per field, after N steps: what the GPU tests share (testGpu.C,
 // testGpuSchemes.C). The tests skip themselves (REQUIRE_GPU, GTEST_SKIP) where no CUDA device is present.
 #pragma once
+#include <functional>
 #include <string>
 #include "setup/MakeCase.H"
 #include "solver/Engine.H"
@@ -30,9 +31,9 @@ sph::MadeCase tutorialCase(const std::string& tutorial, double dp);
 // time and body heights, as GoogleTest expectations). decomposed: the engine calls a decomposed run makes
 // (parallel/SlabPartition.C) without MPI: the fluid beyond mid-tank marked as ghosts (ids -(id + 1): left out of
 // the maxima and the guards) and the fluid replaced after every step by what was downloaded (replaceFluid).
-// gpuCutRows: the device's rows of cells (PhysicsParameters::cutRows; the CPU keeps its own choice).
+// onDevice: the device engine's own choices (rows of cells, each pair once; the CPU keeps the case's).
 FieldError cpuAgainstGpu(sph::MadeCase made, int precisionBytes, int steps, bool decomposed = false,
-                         int gpuCutRows = -1);
+                         const std::function<void(sph::PhysicsParameters&)>& onDevice = {});
 
 // Each field against its bound (failures name `what`), and one line with the differences for the log.
 void expectWithin(const FieldError& e, const FieldError& bound, const std::string& what);

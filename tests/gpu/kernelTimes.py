@@ -5,7 +5,7 @@
 # gives the summed device time per step and its share, largest first.
 import csv, re, sys
 
-known = ["Extrapolation", "EvaluateRates", "GatherSorted", "AssignCell", "SignalAndAcceleration", "GuardCheck", "PredictHalfStep",
+known = ["Extrapolation", "PairOnceRates", "FinishPairRates", "EvaluateRates", "GatherSorted", "AssignCell", "SignalAndAcceleration", "GuardCheck", "PredictHalfStep",
          "CorrectFullStep", "CorrectSymplectic", "Onesweep", "Histogram", "ExclusiveSum", "cellStart", "Scan", "Radix"]
 
 def label(name):

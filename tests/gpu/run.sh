@@ -1,6 +1,9 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|check|split|boundaries|walls|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|pairs|check|split|boundaries|walls|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
+#   pairs:    the GPU tests, then each pair once against twice (sphSchemes neighbourSearch.pairs) at 1M and 4M, float
+#             and double, RK2 and Verlet, the 2D and 3D tutorials' sizes, dummy and mdbc walls, ncu of both rates
+#             kernels, and this build against the carried variants (about 4 min);
 #   quick:    the tests, the application and bad-input tests on the CUDA backend, the previous build against
 #             this one, a small benchmark and the float full runs (about 2 min);
 #   perf:     issue 3 (about 8 min): the tests, the comparison, the benchmark tables (seed Tables 3 and 4 for
@@ -206,7 +209,7 @@ ratesLimits() { local title=$1 b=$2; shift 2
   command -v ncu > /dev/null || return 0
   echo "== ncu rates kernel, $title ($(basename "$b"))" | tee -a "$log" >> "$res/ncu_rates.txt"
   LD_LIBRARY_PATH=$b/lib:$PWD/.gpu-libs timeout 45 ncu --clock-control none --kernel-name-base demangled \
-    --kernel-name regex:EvaluateRates --launch-skip 4 --launch-count 1 --section SpeedOfLight --section Occupancy \
+    --kernel-name regex:${RATES_KERNEL:-EvaluateRates} --launch-skip 4 --launch-count 1 --section SpeedOfLight --section Occupancy \
     --section LaunchStats --section WarpStateStats --section InstructionStats --section ComputeWorkloadAnalysis \
     --section MemoryWorkloadAnalysis "$b/bin/sphBenchmark" -case $db -dp 0.00423 -precision float -backend cuda \
     -steps 1 "$@" 2>&1 | grep -vE "^sphBenchmark|^case|^damBreak|^CPU|^End|^$" | tee "$res/ncu_rates.last" >> "$res/ncu_rates.txt"
@@ -222,6 +225,47 @@ compareBuilds() {
   removeFunctions "$plain/system/controlDict"
   compareBase -case "$plain" -dp 0.00423 -backend cuda -precision float -steps 200
 }
+
+if [ "$mode" = pairs ]; then   # after the GPU tests (PairsOnceMatchTheCpu): each pair once against twice, one build
+  say "each pair once against twice (the rows of one build, one call): 3D 1M float, RK2 and Verlet"
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision float -steps 200 -integrator rungeKutta2,verlet -pairs twice,once
+  bench 60 -case $db -dp 0.00266 -backend cuda -precision float -steps 200 -pairs twice,once
+  bench 60 -case $db -dp 0.00423 -backend cuda -precision double -steps 200 -integrator rungeKutta2,verlet -pairs twice,once
+  bench 60 -case $sr -dp 0.0062 -backend cuda -steps 1000 -pairs twice,once
+  bench 60 -case $db -dp 0.0134 -backend cuda -precision float -steps 1000 -pairs twice,once
+  for kind in dummy mdbc; do
+    c=/tmp/damBreak3D-$kind
+    freshCase $db "$c" $kind
+    printf 'densityDiffusion deltaSPH;\ndeltaSPHCoeffs { delta 0.1; }\n' >> "$c/system/sphSchemes"
+    bench 60 -case "$c" -dp 0.00423 -backend cuda -precision float -steps 200 -pairs twice,once
+  done
+  bench 60 -case tutorials/damBreakObstacle3D -backend cuda -precision float -steps 2000 -pairs twice,once
+  sameResults
+  say "each pair once against twice: the dam-break tutorial to 0.3 s, float, its wall pressure probes side by side"
+  for w in twice once; do
+    rm -rf /tmp/pairs-$w && cp -r /tmp/same-case /tmp/pairs-$w
+    printf 'neighbourSearch { pairs %s; }\n' $w >> /tmp/pairs-$w/system/sphSchemes
+    timeout 60 "$bin/sphSolve" -case /tmp/pairs-$w > /tmp/pairs-$w/log.sphSolve 2>&1
+    echo "$w: $(grep -E '^End of run' /tmp/pairs-$w/log.sphSolve)" | tee -a "$log"
+  done
+  python3 - /tmp/pairs-twice /tmp/pairs-once <<'PY' 2>&1 | tee -a "$log"
+import sys
+def rows(case):
+    return [[float(v) for v in l.split()] for l in open(case + "/postProcessing/wallPressure/0/p.dat") if l.strip() and not l.startswith("#")]
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+n = min(len(a), len(b))
+peak = max(abs(v) for r in a[:n] for v in r[1:])
+worst = max(abs(x - y) for r, q in zip(a[:n], b[:n]) for x, y in zip(r[1:], q[1:]))
+mean = sum(abs(x - y) for r, q in zip(a[:n], b[:n]) for x, y in zip(r[1:], q[1:])) / (n * (len(a[0]) - 1))
+print(f"{n} samples of {len(a[0]) - 1} probes: peak |p| {peak:.4g} Pa, largest difference {worst:.4g} Pa ({worst / peak:.2e} of the peak), mean {mean:.4g} Pa")
+PY
+  compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
+  ratesLimits "each pair twice" "$PWD/build-gpu"
+  RATES_KERNEL=PairOnceRates ratesLimits "each pair once" "$PWD/build-gpu" -pairs once
+  kernelTimes -pairs once
+  say "done (pairs)"
+  exit 0
+fi
 
 if [ "$mode" = check ]; then   # the GPU tests (above), the sampling and forces tests on the device, the tutorials as they are
   appTests 'Forces.*:Probes.*:FunctionObjects.*:DummyWall.*'

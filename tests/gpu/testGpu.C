@@ -17,13 +17,16 @@ using namespace sphtest;
 
 namespace {
 
-// Runs both backends for 200 steps and checks each field against its precision's bound.
-void expectClose(const std::string& tutorial, double dp, int precisionBytes, int gpuCutRows = -1) {
-    const FieldError e = cpuAgainstGpu(tutorialCase(tutorial, dp), precisionBytes, 200, false, gpuCutRows);
+// Runs both backends for 200 steps and checks each field against its precision's bound; onDevice and `choice`:
+// the device's own choices and what they are.
+void expectClose(const std::string& tutorial, double dp, int precisionBytes,
+                 const std::function<void(PhysicsParameters&)>& onDevice = {}, const std::string& choice = "") {
+    const FieldError e = cpuAgainstGpu(tutorialCase(tutorial, dp), precisionBytes, 200, false, onDevice);
     expectWithin(e, boundFor(precisionBytes),
-                 tutorial + (precisionBytes == 4 ? " float" : " double") +
-                     (gpuCutRows == 1 ? " (GPU rows cut to the support)" : "") + ", 200 steps");
+                 tutorial + (precisionBytes == 4 ? " float" : " double") + (choice.empty() ? "" : " (" + choice + ")") + ", 200 steps");
 }
+void cutRows(PhysicsParameters& p) { p.cutRows = 1; }
+void pairsOnce(PhysicsParameters& p) { p.pairsOnce = true; }
 
 } // namespace
 
@@ -41,8 +44,18 @@ TEST(GpuCompare, DamBreakDouble) {
 // rows: the double bound holds.
 TEST(GpuCompare, CutRowsMatchTheCpu) {
     REQUIRE_GPU();
-    expectClose("scottRussellWave2D", 0.01, 8, 1);
-    expectClose("damBreak3D", 0.03, 8, 1);
+    expectClose("scottRussellWave2D", 0.01, 8, cutRows, "GPU rows cut to the support");
+    expectClose("damBreak3D", 0.03, 8, cutRows, "GPU rows cut to the support");
+}
+
+// Each pair once on the device (solver/PairOnceRates.H) against the CPU's pairs from both particles: the same sums
+// in an order the atomics choose, within each precision's bound.
+TEST(GpuCompare, PairsOnceMatchTheCpu) {
+    REQUIRE_GPU();
+    for (int bytes : {8, 4}) {
+        expectClose("scottRussellWave2D", 0.01, bytes, pairsOnce, "GPU pairs once");
+        expectClose("damBreak3D", 0.03, bytes, pairsOnce, "GPU pairs once");
+    }
 }
 
 // Float: the backends round differently, so the bound is looser (floatBound, GpuComparison.H).

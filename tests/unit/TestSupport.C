@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,10 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include "caseio/CaseState.H"
+#include "setup/MakeCase.H"
+#include "solver/Engine.H"
+#include "solver/Parameters.H"
 
 namespace fs = std::filesystem;
 
@@ -158,6 +163,35 @@ std::string resultsDigest(const std::string& caseDir) {
         digest << f << ":" << content.size() << ":" << h << "\n";
     }
     return digest.str();
+}
+
+StateDifference stateDifference(const sph::CaseState& a, const sph::CaseState& b, const sph::PhysicsParameters& p) {
+    StateDifference d;
+    double fastest = 0;
+    for (std::size_t i = 0; i < a.fluidCount(); ++i) {
+        double speed2 = 0;
+        for (int k = 0; k < a.dimension; ++k) {
+            d.position = std::max(d.position, std::abs(a.position[k][i] - b.position[k][i]) / p.dp);
+            d.velocity = std::max(d.velocity, std::abs(a.velocity[k][i] - b.velocity[k][i]));
+            speed2 += a.velocity[k][i] * a.velocity[k][i];
+        }
+        fastest = std::max(fastest, std::sqrt(speed2));
+        d.density = std::max(d.density, std::abs(a.density[i] - b.density[i]) / p.rho0);
+    }
+    d.velocity /= fastest;
+    return d;
+}
+
+sph::CaseState hostSteps(const sph::MadeCase& made, const sph::PhysicsParameters& p, int steps,
+                         const std::function<void(const sph::Engine&)>& check) {
+    auto engine = sph::makeHostEngine(8, p);
+    engine->upload(made.state);
+    if (check) check(*engine);
+    sph::TimeStepControl control;
+    for (int n = 0; n < steps; ++n) engine->step(control, 1e9);
+    sph::CaseState s = made.state;
+    engine->download(s);
+    return s;
 }
 
 } // namespace sphtest

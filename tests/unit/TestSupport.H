@@ -2,9 +2,17 @@
 // applications and capturing their output and exit code, and hashing a case's results.
 #pragma once
 #include <gtest/gtest.h>
+#include <functional>
 #include <string>
 #include <vector>
 #include "core/FatalError.H"
+
+namespace sph {
+struct CaseState;
+struct PhysicsParameters;
+struct MadeCase;
+class Engine;
+}
 
 namespace sphtest {
 
@@ -56,6 +64,17 @@ void expectRejected(const RunResult& r, const std::vector<std::string>& mentions
 // A digest of every regular file under the case's time directories, constant/ and the .pvd: used to
 // prove that a rejected command left every result untouched.
 std::string resultsDigest(const std::string& caseDir);
+
+// The largest difference between two states of the same particles: of position in dp, of velocity in the fastest
+// particle's speed (a's), of density in rho0.
+struct StateDifference {
+    double position = 0, velocity = 0, density = 0;
+};
+StateDifference stateDifference(const sph::CaseState& a, const sph::CaseState& b, const sph::PhysicsParameters& p);
+
+// made's state after `steps` double-precision CPU steps with parameters p; check sees the engine first.
+sph::CaseState hostSteps(const sph::MadeCase& made, const sph::PhysicsParameters& p, int steps,
+                         const std::function<void(const sph::Engine&)>& check = {});
 
 // The message of the sph::FatalError thrown by f; a test failure if nothing (or something else) is thrown.
 template <class F>

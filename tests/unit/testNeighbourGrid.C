@@ -237,3 +237,55 @@ TEST(NeighbourGrid, MayFindIsFalseExactlyWhereAQueryFindsNothing) {
     checkMayFind<3>(1);
     checkMayFind<3>(2);
 }
+
+// Each pair evaluated once (solver/PairOnceRates.H): the later half of the ranges finds every pair that the full
+// ranges find, once, from one of its particles, with particles outside the grid (clamped into its edge cells) too.
+template <int Dim>
+void checkLaterHalf(int n, unsigned seed, int cellsPerSupport) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> uniform(-0.1, 1.1);
+    const double h = 0.04, support2 = 4 * h * h;
+    std::vector<Vec<double, Dim>> x(n);
+    for (auto& p : x)
+        for (int d = 0; d < Dim; ++d) p[d] = uniform(rng);
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+    const CellGrid<double, Dim> grid = CellGrid<double, Dim>::forSupport(lo, hi, 2 * h, cellsPerSupport);
+    std::vector<int> key(n);
+    for (int i = 0; i < n; ++i) key[i] = grid.clampedIndex(x[i]);
+    HostBackend::Array<int> order, cellStart;
+    HostBackend::sortByKey(n, grid.cellCount(), key.data(), order, cellStart);
+    // Sorted positions and cells, as the engine holds them.
+    std::vector<Vec<double, Dim>> xs(n);
+    std::vector<int> cell(n);
+    for (int k = 0; k < n; ++k) {
+        xs[k] = x[order.data()[k]];
+        cell[k] = key[order.data()[k]];
+    }
+    std::set<std::pair<int, int>> full, half;
+    for (int i = 0; i < n; ++i) {
+        int c[Dim];
+        grid.decode(cell[i], c);
+        grid.forNeighbourRanges(c, cellStart.data(), [&](int begin, int end) {
+            for (int j = begin; j < end; ++j) {
+                const Vec<double, Dim> r = xs[i] - xs[j];
+                if (j != i && dot(r, r) < support2) full.insert({std::min(i, j), std::max(i, j)});
+            }
+        });
+        grid.forLaterNeighbourRanges(c, cellStart.data(), i, [&](int begin, int end) {
+            for (int j = begin; j < end; ++j) {
+                ASSERT_NE(j, i);
+                const Vec<double, Dim> r = xs[i] - xs[j];
+                if (dot(r, r) < support2) EXPECT_TRUE(half.insert({std::min(i, j), std::max(i, j)}).second) << "twice: " << i << " " << j;
+            }
+        });
+    }
+    EXPECT_EQ(half, full);
+    EXPECT_GT(full.size(), std::size_t(n));   // not vacuous
+}
+
+TEST(NeighbourGrid, LaterHalfOfTheRangesFindsEachPairOnce) {
+    checkLaterHalf<2>(3000, 21, 1);
+    checkLaterHalf<2>(3000, 22, 2);
+    checkLaterHalf<3>(4000, 23, 1);
+    checkLaterHalf<3>(4000, 24, 2);
+}

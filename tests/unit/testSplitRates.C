@@ -6,8 +6,6 @@
 // 36 checks of the dummy scenes. So does mDBC's, from the ghost nodes (boundaries/MdbcWall.H). The chunked loop
 // (the device's) gives the plain loop's results bit for bit, over the fluid and over the walls' particles.
 #include <gtest/gtest.h>
-#include <algorithm>
-#include <cmath>
 #include <map>
 #include <string>
 #include "TestSupport.H"
@@ -25,35 +23,7 @@ namespace {
 CaseState stepped(const MadeCase& made, PhysicsParameters p, int parts, int chunk, int steps) {
     p.threadsPerParticle = parts;
     p.neighbourChunk = chunk;
-    auto engine = makeHostEngine(8, p);
-    engine->upload(made.state);
-    EXPECT_EQ(engine->threadsPerParticle(), parts);
-    TimeStepControl control;
-    for (int n = 0; n < steps; ++n) engine->step(control, 1e9);
-    CaseState s = made.state;
-    engine->download(s);
-    return s;
-}
-
-// The largest difference of position (in dp), velocity (in the fastest particle's speed) and density (in rho0).
-struct Difference {
-    double position = 0, velocity = 0, density = 0;
-};
-Difference difference(const CaseState& a, const CaseState& b, const PhysicsParameters& p) {
-    Difference d;
-    double fastest = 0;
-    for (std::size_t i = 0; i < a.fluidCount(); ++i) {
-        double speed2 = 0;
-        for (int k = 0; k < a.dimension; ++k) {
-            d.position = std::max(d.position, std::abs(a.position[k][i] - b.position[k][i]) / p.dp);
-            d.velocity = std::max(d.velocity, std::abs(a.velocity[k][i] - b.velocity[k][i]));
-            speed2 += a.velocity[k][i] * a.velocity[k][i];
-        }
-        fastest = std::max(fastest, std::sqrt(speed2));
-        d.density = std::max(d.density, std::abs(a.density[i] - b.density[i]) / p.rho0);
-    }
-    d.velocity /= fastest;
-    return d;
+    return hostSteps(made, p, steps, [&](const Engine& engine) { EXPECT_EQ(engine.threadsPerParticle(), parts); });
 }
 
 } // namespace
@@ -84,12 +54,12 @@ TEST(SplitRates, SharesOfAParticleAddUpToItsWholeSumsWithEachWallKind) {
         };
         for (int chunk : {1, 32}) {
             const CaseState whole = stepped(made, p, 1, chunk, 20);
-            EXPECT_GT(difference(whole, made.state, p).position, 1e-4) << what << ": the particles moved";
+            EXPECT_GT(stateDifference(whole, made.state, p).position, 1e-4) << what << ": the particles moved";
             expectPlain(whole, chunk, 1, what + ", chunk " + std::to_string(chunk));
             for (int parts : {2, 8, 32}) {
                 const CaseState split = stepped(made, p, parts, chunk, 20);
                 expectPlain(split, chunk, parts, what + ", chunk " + std::to_string(chunk) + ", " + std::to_string(parts) + " shares");
-                const Difference d = difference(split, whole, p);
+                const StateDifference d = stateDifference(split, whole, p);
                 const std::string where = what + ", chunk " + std::to_string(chunk) + ", " + std::to_string(parts) + " shares";
                 EXPECT_LT(d.position, 1e-11) << where;
                 EXPECT_LT(d.velocity, 1e-9) << where;

@@ -31,6 +31,7 @@ static int sphBenchmark(int argc, char** argv) {
                              {"cellsPerSupport", "list", "Neighbour-grid cells across the support, 1 and/or 2 (default: sphSchemes)"},
                              {"chunk", "list", "Candidates tested before their pairs run, 1 to 32 (default: sphSchemes)"},
                              {"rows", "list", "Rows of cells: full, sphere (cut to the support; default: sphSchemes)"},
+                             {"pairs", "list", "Each pair evaluated twice (from both particles) or once: twice, once (default: sphSchemes)"},
                              {"threadsPerParticle", "list", "Threads sharing a particle's rates, 0 (the backend's choice) or 1 to 32 (default: sphSchemes)"},
                              {"integrator", "list", "Integrators, comma-separated (default: sphSchemes; -scene: rungeKutta2,verlet)"},
                              {"scene", "name", "A built-in scene instead of the case: damBreakDualSPHysics (issue 20)"},
@@ -50,6 +51,12 @@ static int sphBenchmark(int argc, char** argv) {
             const int cut = sph::cutRowsFromWord(w);
             if (cut < 0) throw sph::FatalError("-rows: expected full or sphere, got '" + w + "'");
             o.cutRows.push_back(cut);
+        }
+    if (args.found("pairs"))
+        for (const std::string& w : sph::parseWords(args.value("pairs"))) {
+            const int once = sph::pairsOnceFromWord(w);
+            if (once < 0) throw sph::FatalError("-pairs: expected twice or once, got '" + w + "'");
+            o.pairsOnce.push_back(once);
         }
     if (args.found("threadsPerParticle"))
         for (double t : sph::parseList(args.value("threadsPerParticle"))) o.threadsPerParticle.push_back(int(t));

@@ -97,25 +97,6 @@ __device__ __forceinline__ void decode(int i, int side, int& x, int& y, int& z) 
     z = i / (side * side);
 }
 
-// full: every offset, own sums only; out SoA.
-__global__ void fullKernel(Lattice l, int count, float* density, float* ax, float* ay, float* az) {
-    const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    const int n = l.side * l.side * l.side;
-    if (i >= n) return;
-    int x, y, z;
-    decode(i, l.side, x, y, z);
-    const float4 xi = l.xRho[i], ui = l.uP[i];
-    Sums s, unused;
-    for (int o = 0; o < count; ++o) {
-        const int j = neighbour(l, x, y, z, o);
-        if (j >= 0) pairTerms<false>(xi, ui, l.xRho[j], l.uP[j], s, unused);
-    }
-    density[i] = s.density;
-    ax[i] = s.ax;
-    ay[i] = s.ay;
-    az[i] = s.az;
-}
-
 enum Scatter { none, f32, f32x4, i64, i32 };
 constexpr double fixedScale = 4294967296.0;   // 2^32 a unit: the benchmark's sums are of order 1
 constexpr double fixedScale32 = 1048576.0;    // 2^20
@@ -144,9 +125,10 @@ __device__ __forceinline__ void add(int j, const Sums& v, float* d, float* ax, f
     }
 }
 
-// half: the offsets to later particles (the first `count` of the list are those); scatter picks how j's share is added.
+// The pairs of offsets first .. first + count - 1 (the list holds those to later particles first, then the others:
+// 0 .. all is "full", 0 .. half "half"); scatter picks how j's share is added (none: j gets nothing).
 template <Scatter scatter>
-__global__ void halfKernel(Lattice l, int first, int count, float* d, float* ax, float* ay, float* az, float4* v4,
+__global__ void pairsKernel(Lattice l, int first, int count, float* d, float* ax, float* ay, float* az, float4* v4,
                            unsigned long long* fixed) {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     const int n = l.side * l.side * l.side;
@@ -280,23 +262,23 @@ int main(int argc, char** argv) {
         const int full = static_cast<int>(all.size()), half = static_cast<int>(later.size());
 
         auto launch = [&](const std::string& variant) {
-            if (variant == "full") fullKernel<<<blocks, block>>>(l, full, g.d, g.ax, g.ay, g.az);
-            else if (variant == "half") halfKernel<none><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+            if (variant == "full") pairsKernel<none><<<blocks, block>>>(l, 0, full, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+            else if (variant == "half") pairsKernel<none><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
             else if (variant == "half, earlier")
-                halfKernel<none><<<blocks, block>>>(l, half, full - half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+                pairsKernel<none><<<blocks, block>>>(l, half, full - half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
             else if (variant == "half + f32") {
                 CHECK(cudaMemsetAsync(g.d, 0, 4 * n * sizeof(float)));
-                halfKernel<f32><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+                pairsKernel<f32><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
             } else if (variant == "half + f32x4") {
                 CHECK(cudaMemsetAsync(g.v4, 0, n * sizeof(float4)));
-                halfKernel<f32x4><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+                pairsKernel<f32x4><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
             } else if (variant == "half + i32") {
                 CHECK(cudaMemsetAsync(g.fixed, 0, 4 * std::size_t(n) * sizeof(unsigned)));
-                halfKernel<i32><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+                pairsKernel<i32><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
                 fromFixed32<<<blocks, block>>>(n, reinterpret_cast<const unsigned*>(g.fixed), g.d, g.ax, g.ay, g.az);
             } else {
                 CHECK(cudaMemsetAsync(g.fixed, 0, 4 * std::size_t(n) * sizeof(unsigned long long)));
-                halfKernel<i64><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
+                pairsKernel<i64><<<blocks, block>>>(l, 0, half, g.d, g.ax, g.ay, g.az, g.v4, g.fixed);
                 fromFixed<<<blocks, block>>>(n, g.fixed, g.d, g.ax, g.ay, g.az);
             }
         };
