@@ -241,24 +241,20 @@ if [ "$mode" = pairs ]; then   # after the GPU tests (PairsOnceMatchTheCpu): eac
   done
   bench 60 -case tutorials/damBreakObstacle3D -backend cuda -precision float -steps 2000 -pairs twice,once
   sameResults
-  say "each pair once against twice: the dam-break tutorial to 0.3 s, float, its wall pressure probes side by side"
+  say "each pair once against twice: the dam-break tutorial to 0.3 s, float, the particles side by side"
   for w in twice once; do
     rm -rf /tmp/pairs-$w && cp -r /tmp/same-case /tmp/pairs-$w
     printf 'neighbourSearch { pairs %s; }\n' $w >> /tmp/pairs-$w/system/sphSchemes
     timeout 60 "$bin/sphSolve" -case /tmp/pairs-$w > /tmp/pairs-$w/log.sphSolve 2>&1
-    echo "$w: $(grep -E '^End of run' /tmp/pairs-$w/log.sphSolve)" | tee -a "$log"
+    echo "$w: $(grep -E '^Engine' /tmp/pairs-$w/log.sphSolve); $(grep -E '^End of run' /tmp/pairs-$w/log.sphSolve)" | tee -a "$log"
   done
-  python3 - /tmp/pairs-twice /tmp/pairs-once <<'PY' 2>&1 | tee -a "$log"
-import sys
-def rows(case):
-    return [[float(v) for v in l.split()] for l in open(case + "/postProcessing/wallPressure/0/p.dat") if l.strip() and not l.startswith("#")]
-a, b = rows(sys.argv[1]), rows(sys.argv[2])
-n = min(len(a), len(b))
-peak = max(abs(v) for r in a[:n] for v in r[1:])
-worst = max(abs(x - y) for r, q in zip(a[:n], b[:n]) for x, y in zip(r[1:], q[1:]))
-mean = sum(abs(x - y) for r, q in zip(a[:n], b[:n]) for x, y in zip(r[1:], q[1:])) / (n * (len(a[0]) - 1))
-print(f"{n} samples of {len(a[0]) - 1} probes: peak |p| {peak:.4g} Pa, largest difference {worst:.4g} Pa ({worst / peak:.2e} of the peak), mean {mean:.4g} Pa")
-PY
+  python3 tests/gpu/compareStates.py /tmp/pairs-twice/0.3/particles.bin /tmp/pairs-once/0.3/particles.bin 2>&1 | tee -a "$log"
+  # What float's own rounding does to the same run: twice in double against twice in float.
+  rm -rf /tmp/pairs-double && cp -r /tmp/same-case /tmp/pairs-double
+  sed -i "s/^precision .*/precision       double;/" /tmp/pairs-double/system/controlDict
+  timeout 60 "$bin/sphSolve" -case /tmp/pairs-double > /tmp/pairs-double/log.sphSolve 2>&1
+  echo "double: $(grep -E '^End of run' /tmp/pairs-double/log.sphSolve)" | tee -a "$log"
+  python3 tests/gpu/compareStates.py /tmp/pairs-double/0.3/particles.bin /tmp/pairs-twice/0.3/particles.bin 2>&1 | tee -a "$log"
   compareBase -case $db -dp 0.00423 -backend cuda -precision float -steps 200
   ratesLimits "each pair twice" "$PWD/build-gpu"
   RATES_KERNEL=PairOnceRates ratesLimits "each pair once" "$PWD/build-gpu" -pairs once
