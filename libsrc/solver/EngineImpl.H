@@ -503,9 +503,12 @@ public:
     // engine: sphCheckCase's memory figure. The same arrays; a moving body's grid (the cells around it) is left out.
     static double bytesFor(const PhysicsParameters& p, double fluid, double solid) {
         const double fluidCells = gridCells(p, p.cellsPerSupport), wallCells = gridCells(p, 1);
+        using Sums = PairSums<Real, Dim, S>;
+        const double pairRoom = p.pairsOnce ? fluid + std::floor(fluid / 8) : 0;   // launchRates' n + n / 8 records
         return fluid * bytesPerFluidParticle(integratorTraits(typeIndex<Integrators>(p.integrator)).keepsPreviousState) +
                solid * bytesPerBoundaryParticle() +
                (fluidCells + 1 + wallCells + 1) * sizeof(int) + wallCells * sizeof(unsigned char) + B::SortScratch::bytesFor(fluid, fluidCells) +
+               pairRoom * (sizeof(Packed4<Real>) + (!Sums::diffusionInRecord && Sums::withDiffusion ? sizeof(Real) : 0)) +
                wordCount * sizeof(Real);
     }
 

@@ -174,10 +174,12 @@ TEST(CheckCase, EngineBytesAreWhatTheEngineHolds) {
                                              std::tuple{dam.path, 0.06, true}})
         for (const sph::Backend backend : backends)
             for (const int precision : {4, 8})
-              for (const char* integrator : {"rungeKutta2", "verlet"}) {   // Verlet keeps Dim + 1 reals more
+              for (const char* integrator : {"rungeKutta2", "verlet"})   // Verlet keeps Dim + 1 reals more
+              for (const bool pairsOnce : {false, true}) {   // each pair once: a record of sums a particle, and room
                 sph::MadeCase made = sph::makeCase(caseDir, dp);
                 sph::readSchemes(caseDir, made.parameters);
                 made.parameters.integrator = integrator;
+                made.parameters.pairsOnce = pairsOnce;
                 const auto engine = sph::makeEngine(backend, precision, made.parameters);
                 made.state.precisionBytes = precision;
                 engine->upload(made.state);
@@ -186,7 +188,7 @@ TEST(CheckCase, EngineBytesAreWhatTheEngineHolds) {
                 const double figure = sph::engineBytes(backend, precision, made.parameters, double(made.state.fluidCount()),
                                                        double(made.state.solidCount()));
                 if (exact) {
-                    EXPECT_EQ(figure, held) << caseDir << " precision " << precision << " " << integrator;
+                    EXPECT_EQ(figure, held) << caseDir << " precision " << precision << " " << integrator << (pairsOnce ? " pairs once" : "");
                 } else {
                     EXPECT_NEAR(figure, held, 0.01 * held) << caseDir << " precision " << precision;
                 }
