@@ -481,10 +481,11 @@ public:
           << ", boundary " << S::Boundary::name << ", " << params_.integrator << ", " << params_.bodies.size()
           << " moving bod" << (params_.bodies.size() == 1 ? "y" : "ies");
         if (params_.pairsOnce) o << ", each pair once";
-        else if (threadsPerParticle_ > 1) o << ", rates on " << threadsPerParticle_ << " threads a particle";
+        if (threadsPerParticle() > 1) o << ", rates on " << threadsPerParticle() << " threads a particle";
         return o.str();
     }
-    int threadsPerParticle() const override { return threadsPerParticle_; }
+    // Each pair once takes one thread a particle (launchRates); threadsPerParticle_ still splits the walls' extrapolation.
+    int threadsPerParticle() const override { return params_.pairsOnce ? 1 : threadsPerParticle_; }
 
     std::size_t deviceBytes() const override {
         std::size_t bytes = xRho_.bytes() + uP_.bytes() + rho0_.bytes() + rhoPrevious_.bytes() + c_.bytes() + drho_.bytes() +
@@ -504,11 +505,11 @@ public:
     static double bytesFor(const PhysicsParameters& p, double fluid, double solid) {
         const double fluidCells = gridCells(p, p.cellsPerSupport), wallCells = gridCells(p, 1);
         using Sums = PairSums<Real, Dim, S>;
-        const double pairRoom = p.pairsOnce ? fluid + std::floor(fluid / 8) : 0;   // launchRates' n + n / 8 records
+        const double pairRecords = p.pairsOnce ? double(Sums::recordsFor(std::size_t(fluid))) : 0;
         return fluid * bytesPerFluidParticle(integratorTraits(typeIndex<Integrators>(p.integrator)).keepsPreviousState) +
                solid * bytesPerBoundaryParticle() +
                (fluidCells + 1 + wallCells + 1) * sizeof(int) + wallCells * sizeof(unsigned char) + B::SortScratch::bytesFor(fluid, fluidCells) +
-               pairRoom * (sizeof(Packed4<Real>) + (!Sums::diffusionInRecord && Sums::withDiffusion ? sizeof(Real) : 0)) +
+               pairRecords * Sums::bytesPerRecord() +
                wordCount * sizeof(Real);
     }
 
@@ -607,11 +608,11 @@ private:
             if (params_.pairsOnce) {
                 using Sums = PairSums<Real, Dim, S>;
                 if (pairSums_.size() < std::size_t(n_)) {
-                    pairSums_.resize(n_ + n_ / 8);   // room for a decomposed run's changing count
-                    if constexpr (!Sums::diffusionInRecord && Sums::withDiffusion) pairDiffusion_.resize(n_ + n_ / 8);
+                    pairSums_.resize(Sums::recordsFor(n_));
+                    if constexpr (Sums::diffusionArray) pairDiffusion_.resize(Sums::recordsFor(n_));
                 }
                 B::zero(pairSums_, 0, n_);
-                if constexpr (!Sums::diffusionInRecord && Sums::withDiffusion) B::zero(pairDiffusion_, 0, n_);
+                if constexpr (Sums::diffusionArray) B::zero(pairDiffusion_, 0, n_);
                 const Sums sums{pairSums_.data(), pairDiffusion_.data()};
                 B::forEach(n_, unlessFailed(PairOnceRates<Real, Dim, S, decltype(withBodies)::value>{rates, sums}, earlierGuard));
                 B::max2Into(n_, thenReduce(unlessFailed(FinishPairRates<Real, Dim, S>{view(), sums, gravity_}, earlierGuard),

@@ -6,6 +6,7 @@
 // EvaluateRates, for an atomic a pair; the shares arrive in a varying order, so a run does not repeat bit for bit
 // (the default, each pair from both particles, does).
 #pragma once
+#include <cstddef>
 #include <type_traits>
 #include "core/Atomics.H"
 #include "diffusion/NoDiffusion.H"
@@ -21,12 +22,16 @@ struct PairSums {
     Real* diffusion;   // 3D with a density diffusion; null otherwise
     static constexpr bool diffusionInRecord = Dim == 2;
     static constexpr bool withDiffusion = !std::is_same<typename S::Diffusion, NoDiffusion<Real, Dim>>::value;
+    static constexpr bool diffusionArray = withDiffusion && !diffusionInRecord;
+    // The records the engine keeps for n particles: room for a decomposed run's changing count.
+    static std::size_t recordsFor(std::size_t n) { return n + n / 8; }
+    static std::size_t bytesPerRecord() { return sizeof(Packed4<Real>) + (diffusionArray ? sizeof(Real) : 0); }
 
     SPH_HD SPH_INLINE void add(int j, Real density, Real diffusionSum, const Vec<Real, Dim>& acceleration) const {
         Packed4<Real> share = packed<Real, Dim>(acceleration, density);
         if constexpr (diffusionInRecord) share.v[2] = diffusionSum;
         atomicAddTo(record + j, share);
-        if constexpr (!diffusionInRecord && withDiffusion) atomicAddTo(diffusion + j, diffusionSum);
+        if constexpr (diffusionArray) atomicAddTo(diffusion + j, diffusionSum);
     }
 };
 
@@ -81,7 +86,7 @@ struct FinishPairRates {
         store<Real, Dim>(f.a, i, vectorPart<Real, Dim>(s) + gravity);
         Real diffusion = Real(0);
         if constexpr (PairSums<Real, Dim, S>::diffusionInRecord) diffusion = s.v[2];
-        else if constexpr (PairSums<Real, Dim, S>::withDiffusion) diffusion = sums.diffusion[i];
+        else if constexpr (PairSums<Real, Dim, S>::diffusionArray) diffusion = sums.diffusion[i];
         f.drho[i] = f.density(i) * s.v[3] + diffusion;
     }
 };
