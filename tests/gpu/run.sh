@@ -17,7 +17,7 @@
 #             and application tests, the other builds' float GPU tests, every build's 3D
 #             float 4M and double 1M rows, and this build's kernel times (about 3-5 min with 5 variants), and what a
 #             scatter would cost a pair-once loop (sphScatterCost);
-#   stress:   runStress full on the GPU;
+#   stress:   runStress full on the GPU (STRESS_LIMIT seconds, 540 by default);
 #   features: the builds against each other (3D float 1M), the repulsive and dummy boundaries and RK2 and Verlet at
 #             1M (issues 18 and 20), the GPU and application tests, the full runs, 4M and double (about 5 min);
 #   seedCounts: Scott Russell at the seed's four particle counts with both boundary kinds and both integrators
@@ -60,7 +60,8 @@ nproc | sed 's/^/cpu cores: /' | tee -a "$log"
 
 if [ "$mode" = stress ]; then
   say "stress suite, full lengths, on the GPU (tests/stress/runStress full)"
-  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda OUT=$res WORK=/tmp/stress timeout 540 bash tests/stress/runStress full 2>&1 | tee -a "$log"
+  # STRESS_LIMIT shortens it for a call shared with another mode; the rows finished by then are in stress.csv.
+  SPH_BUILD_DIR=$PWD/build-gpu BACKEND=cuda OUT=$res WORK=/tmp/stress timeout ${STRESS_LIMIT:-540} bash tests/stress/runStress full 2>&1 | tee -a "$log"
   exit 0
 fi
 
