@@ -28,6 +28,11 @@ if(SPH_HAVE_CUDA)
   target_link_libraries(sphScatterCost PRIVATE CUDA::cudart)
 endif()
 
+# A benchmark, not a test: what writing one time directory costs, with writers side by side (NOTES; run.sh writers).
+add_executable(sphWriteCost ${CMAKE_CURRENT_SOURCE_DIR}/io/writeCost.C)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/writeCost.C PROPERTIES LANGUAGE CXX)
+target_link_libraries(sphWriteCost PRIVATE sph)
+
 # The stress suite's small versions (tests/stress/runStress ci): short runs that must stay stable.
 add_test(NAME stress.ci COMMAND ${CMAKE_SOURCE_DIR}/tests/stress/runStress ci)
 set_tests_properties(stress.ci PROPERTIES LABELS cpu TIMEOUT 600

@@ -21,9 +21,6 @@ namespace fs = std::filesystem;
 
 namespace sph {
 
-namespace {
-
-// What the kernel would give a new process without swapping: MemAvailable (Linux), else the free pages.
 double hostAvailableBytes() {
     std::ifstream meminfo("/proc/meminfo");
     std::string line;
@@ -35,6 +32,8 @@ double hostAvailableBytes() {
     }
     return double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
 }
+
+namespace {
 
 // The case as a run of it would start: made (the start time directory's state), or counted from sphMakeCaseDict.
 struct CheckedCase {

@@ -20,6 +20,9 @@ struct CheckCaseOptions {
 // 0: the case can run (warnings or not); 1: it has problems. A bad dictionary is a FatalError as everywhere.
 int runCheckCase(const CheckCaseOptions& options);
 
+// What the kernel would give a new process without swapping: MemAvailable (Linux), else the free pages.
+double hostAvailableBytes();
+
 // The memory the engine will hold on `backend` for these counts against what there is now: the host's
 // MemAvailable for cpu, the current device's free memory for cuda.
 ResourceNeed memoryNeed(Backend backend, int precisionBytes, const PhysicsParameters& p, double fluid, double solid);

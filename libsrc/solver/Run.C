@@ -8,7 +8,9 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <sstream>
+#include <thread>
 #include "caseio/CaseChecks.H"
 #include "caseio/CaseSettings.H"
 #include "caseio/StateFile.H"
@@ -30,6 +32,13 @@ namespace {
 
 volatile std::sig_atomic_t stopSignal = 0;
 extern "C" void onSignal(int signal) { stopSignal = signal; }
+
+// The bytes of a copy of s, which each time directory in flight beside the loop holds.
+double stateBytes(const CaseState& s) {
+    const double fluid = double(s.fluidCount()) * (7 * sizeof(double) + sizeof(int));
+    const double solid = double(s.solidCount()) * (7 * sizeof(double) + 2 * sizeof(int));
+    return fluid + solid;
+}
 
 std::string nowString(const char* format) {
     const std::time_t t = std::time(nullptr);
@@ -114,6 +123,13 @@ std::string diagnoseGuard(const CaseState& s, const PhysicsParameters& p, double
 
 } // namespace
 
+int writersBeside(Backend backend, int cores, double availableBytes, double stateBytes) {
+    if (backend != Backend::cuda) return 1;
+    const double byCores = std::max(1, std::min(4, cores / 4));
+    const double byMemory = std::floor(0.25 * availableBytes / std::max(1.0, stateBytes));
+    return static_cast<int>(std::max(1.0, std::min(byCores, byMemory)));
+}
+
 int runSolve(const SolveOptions& o) {
     const std::unique_ptr<Partition> partition = o.parallel ? makeSlabPartition() : std::make_unique<Partition>();
     std::string caseDir, root;
@@ -167,6 +183,11 @@ int runSolve(const SolveOptions& o) {
     std::vector<std::string> warnings = caseWarnings(params, control, state.time);
     for (const std::vector<std::string>* found : {&resources.warnings, &resources.problems})
         warnings.insert(warnings.end(), found->begin(), found->end());
+    const int writers = o.parallel ? 1
+                        : o.writers > 0 ? o.writers
+                                        : writersBeside(choice.backend, static_cast<int>(std::thread::hardware_concurrency()),
+                                                        hostAvailableBytes(), stateBytes(state));
+    log << "Writes     : " << (o.parallel ? "in the loop (decomposed)" : "beside the loop, " + std::to_string(writers) + " at a time") << "\n";
     for (const std::string& warning : warnings) log << "--> SPH Warning : " << warning << "\n";
     log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
         << "Starting time loop to endTime " << control.endTime << ", writeInterval " << control.writeInterval << "\n"
@@ -206,20 +227,22 @@ int runSolve(const SolveOptions& o) {
     // Where the wall time went, for the end-of-run summary (Stopwatch::add times each part).
     double firstDeltaT = 0, stepSeconds = 0, writeSeconds = 0, functionSeconds = 0;
     // A serial run writes its time directories beside the loop (core/BackgroundTask.H): the loop downloads the
-    // state, hands a copy over and steps on. A decomposed run's ranks meet in written(), so it writes in the loop.
+    // state, hands a copy over and steps on; on a GPU several at once (writersBeside), each time directory whole
+    // when it appears, the series rewritten by one writer at a time from those on disk. A decomposed run's ranks
+    // meet in written(), so it writes in the loop.
+    std::mutex seriesLock;
     auto writeNow = [&](const CaseState& s) {
         writeParticleTime(root, s, params, partition->showsSolids());
+        const std::lock_guard<std::mutex> one(seriesLock);
         partition->written(caseDir);
     };
-    CaseState writing;
-    BackgroundTask writer;
+    BackgroundTask writer(o.parallel ? 1 : writers);
     auto writeTime = [&] {
         Stopwatch::add(writeSeconds, [&] {
             partition->owned(*engine, state);
             if (o.parallel) return writeNow(state);
-            writer.wait();
-            writing = state;
-            writer.start([&] { writeNow(writing); });
+            writer.makeRoom();
+            writer.start([&writeNow, copy = state] { writeNow(copy); });
         });
     };
     Stopwatch::add(functionSeconds, [&] { functions.execute(*engine, startStep, startTime); });
@@ -302,7 +325,8 @@ int runSolve(const SolveOptions& o) {
         << steps * double(total) / std::max(1e-9, w) << "\nExecutionTime = "
         << double(std::clock() - cpuStart) / CLOCKS_PER_SEC << " s  ClockTime = " << std::lround(w) << " s\n"
         << std::fixed << std::setprecision(2) << "Wall time in steps " << stepSeconds << " s, writing " << writeSeconds
-        << " s (and " << writer.seconds() << " s beside the steps), function objects " << functionSeconds << " s, other " << w - stepSeconds - writeSeconds - functionSeconds
+        << " s (and " << writer.seconds() << " s beside the steps" << (writer.capacity() > 1 ? ", " + std::to_string(writer.capacity()) + " writers" : "")
+        << "), function objects " << functionSeconds << " s, other " << w - stepSeconds - writeSeconds - functionSeconds
         << " s\n" << std::defaultfloat << std::setprecision(6);
     functions.summarise(log);
     partition->summary(log, stepSeconds);

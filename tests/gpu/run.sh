@@ -1,5 +1,5 @@
 #!/bin/bash
-# tests/gpu/run.sh [tiny|pairs|check|split|boundaries|walls|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
+# tests/gpu/run.sh [tiny|pairs|check|split|boundaries|walls|kleefsman|boundaries3D|validate|quick|perf|accuracy|compare|stress|features|seedCounts|writers|timeToSolution|scale] — everything that needs the GPU, for one call of the device tool.
 #   tiny:     the GPU tests (CPU = GPU per field) and the 1M row of both builds (for a call with ~2 min left);
 #   pairs:    the GPU tests, then each pair once against twice (sphSchemes neighbourSearch.pairs) at 1M and 4M, float
 #             and double, RK2 and Verlet, the 2D and 3D tutorials' sizes, dummy and mdbc walls, ncu of both rates
@@ -35,6 +35,8 @@
 #   boundaries3D: issue 18's 3D cases at GPU sizes: Lobovsky at dp 0.005 and 0.0033, the still tank at dp 0.01 to 20 s;
 #   validate: the GPU tests, the builds' 1M rows and the tutorials' float RK2 runs as they are (about 4 min);
 #   scale:    the largest dam break for the card, 100 steps (issue 20; SCALE_DP, SCALE_LIMIT);
+#   writers:  the seed's full runs with time directories written side by side against one writer, what one time
+#             directory costs with 1-8 writers (sphWriteCost), the application tests;
 #   timeToSolution: the builds at 1M, the kernel times, the full runs without function objects in float and
 #             double and with them in float, each integrator, 4M and double 1M rows (issue 20).
 # Built on the workstation first (see NOTES.md): build-gpu/{bin,lib}, .gpu-libs and build-gpu-variants are carried. gpu.log and
@@ -76,7 +78,7 @@ appTests() {
     tee -a "$log" | grep -E "^\[  (PASSED|FAILED)|tests ran|^\[forces\]"
 }
 # compare runs them after its first rows, so that a call cut short still times the builds.
-case $mode in accuracy|compare|features|seedCounts|boundaries3D|kleefsman|timeToSolution) ;; *) gpuTests ;; esac
+case $mode in accuracy|compare|features|seedCounts|boundaries3D|kleefsman|writers|timeToSolution) ;; *) gpuTests ;; esac
 [ "$mode" = quick ] || [ "$mode" = perf ] && appTests
 
 # bench SECONDS ARGS: one sphBenchmark run within that limit, its table to the log and benchmark.csv.
@@ -111,9 +113,10 @@ fullRuns() {
       [ -n "${FULL_SPLIT:-}" ] && echo "neighbourSearch { threadsPerParticle $FULL_SPLIT; }" >> "$run/system/sphSchemes"
       "$bin/sphMakeCase" -case "$run" -dp "$dp" > "$run/log.sphMakeCase" 2>&1
       start=$(date +%s%N)
-      timeout ${FULL_LIMIT:-60} "$bin/sphSolve" -case "$run" > "$run/log.sphSolve" 2>&1; rc=$?
+      # FULL_WRITERS=N: sphSolve -writers N (time directories written at once beside the loop) instead of its choice
+      timeout ${FULL_LIMIT:-60} "$bin/sphSolve" -case "$run" ${FULL_WRITERS:+-writers $FULL_WRITERS} > "$run/log.sphSolve" 2>&1; rc=$?
       end=$(date +%s%N)
-      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2}${FULL_PLAIN:+ (no function objects)}${FULL_SPLIT:+ ($FULL_SPLIT threads a particle)} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
+      echo "full run $name $precision ${FULL_INTEGRATOR:-rungeKutta2}${FULL_PLAIN:+ (no function objects)}${FULL_SPLIT:+ ($FULL_SPLIT threads a particle)}${FULL_WRITERS:+ ($FULL_WRITERS writers)} dp=$dp rc=$rc wall=$(( (end - start) / 1000000 )) ms  $(grep -E '^Particles' "$run/log.sphSolve")" | tee -a "$log"
       grep -E "^(End of run|Mean steps|Wall time)" "$run/log.sphSolve" | tee -a "$log"
       mkdir -p "$res/$(basename "$run")" && cp -r "$run/postProcessing" "$run/log.sphSolve" "$res/$(basename "$run")/" 2>/dev/null
     done
@@ -403,6 +406,21 @@ fi
 # timeToSolution: issue 20's GPU rows: the builds against each other at 1M (the rates kernel without the body loop),
 # where the step's time goes, the full runs without function objects (float) and in double, each integrator, and
 # with them in float (each run's log says how its wall time divides between steps, writing and function objects).
+# writers: the time directories written several at once beside the loop (sphSolve -writers) against one writer, the
+# seed's full runs in float with both integrators, without and with their function objects, then the application tests.
+if [ "$mode" = writers ]; then
+  for plain in 1 ""; do
+    for writers in 1 ""; do
+      FULL_PLAIN=$plain FULL_WRITERS=$writers fullRuns float
+      FULL_PLAIN=$plain FULL_WRITERS=$writers FULL_INTEGRATOR=verlet fullRuns float
+    done
+  done
+  say "what one time directory of the dam break in flow costs, writers side by side (sphWriteCost)"
+  "$bin/sphWriteCost" -case /tmp/full_damBreak3D_float_verlet -time 2 -csv "$res/writeCost.csv" 2>&1 | tee -a "$log"
+  appTests
+  say "done (writers)"
+  exit 0
+fi
 if [ "$mode" = timeToSolution ]; then
   compareBuilds
   gpuTests

@@ -140,6 +140,45 @@ TEST(Applications, RestartEqualsUninterruptedRun) {
     EXPECT_GT(readFile(a.path + "/0.1/particles.bin").size(), 1000u);
 }
 
+// Time directories written several at once beside the loop (sphSolve -writers, a GPU run's default): the same
+// directories with the same bytes as one writer's, the series listing each once in time order, no temporary left;
+// a count that is not a whole number from 1 to 64 is refused naming the option.
+TEST(Applications, WritersSideBySideWriteWhatOneWriterWrites) {
+    TempDir one("oneWriter"), three("threeWriters");
+    for (const std::string& c : {one.path, three.path}) {
+        writeTankCase(c, 0.02, 0.4, 0.2, 0.1, 0.005, "float");
+        ASSERT_EQ(runApp("sphMakeCase", "-case " + c).exitCode, 0);
+    }
+    const RunResult a = runApp("sphSolve", "-case " + one.path + " -writers 1");
+    const RunResult b = runApp("sphSolve", "-case " + three.path + " -writers 3");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    EXPECT_NE(a.output.find("Writes     : beside the loop, 1 at a time"), std::string::npos) << a.output;
+    EXPECT_NE(b.output.find("Writes     : beside the loop, 3 at a time"), std::string::npos) << b.output;
+    const std::vector<sph::TimeDirectory> times = sph::listTimes(one.path), timesThree = sph::listTimes(three.path);
+    ASSERT_EQ(times.size(), 21u);
+    ASSERT_EQ(timesThree.size(), times.size());
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        EXPECT_EQ(timesThree[k].name, times[k].name);
+        EXPECT_EQ(readFile(three.path + "/" + times[k].name + "/particles.bin"),
+                  readFile(one.path + "/" + times[k].name + "/particles.bin")) << times[k].name;
+    }
+    const std::string series = readFile(three.path + "/" + fs::path(three.path).filename().string() + ".pvd");
+    std::size_t at = 0;
+    for (const sph::TimeDirectory& t : times) {
+        const std::size_t found = series.find("file=\"" + t.name + "/particles.vtp\"", at);
+        ASSERT_NE(found, std::string::npos) << t.name << " missing or out of order in\n" << series;
+        at = found + 1;
+    }
+    for (const auto& entry : fs::directory_iterator(three.path))
+        EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
+    for (const char* bad : {"0", "-2", "1.5", "many"}) {
+        const RunResult r = runApp("sphSolve", "-case " + three.path + " -writers " + bad);
+        EXPECT_NE(r.exitCode, 0) << bad;
+        EXPECT_NE(r.output.find("-writers"), std::string::npos) << r.output;
+    }
+}
+
 TEST(Applications, SignalWritesCurrentTimeAndExitsNonZero) {
     TempDir dir("signal");
     writeTankCase(dir.path, 0.005, 0.4, 0.2, 10.0, 5.0);

@@ -12,7 +12,7 @@ Description
     each rank writes processor<rank>/<time>/, sphReconstruct joins them.
 
 Usage
-    sphSolve [-case dir] [-time t | -latestTime] [-parallel]
+    sphSolve [-case dir] [-time t | -latestTime] [-parallel] [-writers N]
 \*---------------------------------------------------------------------------*/
 #include "caseio/ArgList.H"
 #include "core/FatalError.H"
@@ -26,13 +26,21 @@ static int sphSolve(int argc, char** argv) {
                             "to endTime, writing a time directory every writeInterval.",
                             {{"time", "t", "Start from time directory t (overrides startFrom in controlDict)"},
                              {"latestTime", "", "Start from the latest time directory"},
-                             {"parallel", "", "Run one slab of a decomposed case per MPI rank (mpirun -np N)"}});
+                             {"parallel", "", "Run one slab of a decomposed case per MPI rank (mpirun -np N)"},
+                             {"writers", "N", "Time directories written at once beside the time loop (default: 1 on the "
+                                              "CPU, a writer for each 4 host cores up to 4 on a GPU)"}});
     sph::SolveOptions options;
     options.caseDir = args.caseDir();
     options.commandLine = args.commandLine();
     if (args.found("time")) options.startTime = args.value("time");
     options.latestTime = args.found("latestTime");
     options.parallel = args.found("parallel");
+    if (args.found("writers")) {
+        const double writers = args.scalar("writers");
+        if (!(writers >= 1 && writers <= 64) || writers != static_cast<int>(writers))
+            throw sph::FatalError("option -writers: expected a whole number from 1 to 64, got '" + args.value("writers") + "'");
+        options.writers = static_cast<int>(writers);
+    }
     return sph::runSolve(options);
 }
 
