@@ -65,6 +65,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOGeometry)
+# zlib for the .vtp's compressed blocks (vtkio/InlineBinary.C; Debian's zlib1g-dev, which libvtk9-dev needs too).
+find_package(ZLIB REQUIRED)
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 

@@ -348,13 +348,13 @@ ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bo
     return snap;
 }
 
-void writeParticleTime(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids) {
+void writeParticleTime(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids, int threads) {
     writeTimeDirectory(root, timeName(s.time), [&](const std::string& dir) {
         // The two files are independent: the state file is written beside the VTK file's snapshot and compression,
         // the longer of the two (0.27 s against 1.1 s at 1.2M particles, this workstation).
         BackgroundTask stateFile;
         stateFile.start([&] { writeStateFile(dir + "/" + stateFileName, s); });
-        writeVtp(dir + "/" + vtkFileName, makeSnapshot(s, p, withSolids));
+        writeVtp(dir + "/" + vtkFileName, makeSnapshot(s, p, withSolids), threads);
         stateFile.wait();
     });
 }

@@ -60,8 +60,10 @@ CaseState readTimeState(const std::string& caseDir, const std::string& timeName,
 // only (a decomposed run's processor<k>/ for k > 0, so ParaView does not show the walls once a part).
 ParticleSnapshot makeSnapshot(const CaseState& s, const PhysicsParameters& p, bool withSolids = true);
 
-// Writes <root>/<time of s>/ atomically: the state file and its .vtp (withSolids as for makeSnapshot).
-void writeParticleTime(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids = true);
+// Writes <root>/<time of s>/ atomically: the state file and its .vtp (withSolids as for makeSnapshot), the .vtp's
+// blocks compressed on up to `threads` threads (0: one a core).
+void writeParticleTime(const std::string& root, const CaseState& s, const PhysicsParameters& p, bool withSolids = true,
+                       int threads = 0);
 
 // A list of exactly `dimension` numbers, padded to 3 with zeros.
 void readPoint(const Dictionary& dict, const std::string& key, int dimension, double out[3]);

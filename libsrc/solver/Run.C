@@ -231,8 +231,12 @@ int runSolve(const SolveOptions& o) {
     // when it appears, the series rewritten by one writer at a time from those on disk. A decomposed run's ranks
     // meet in written(), so it writes in the loop.
     std::mutex seriesLock;
+    // The .vtp's blocks compress on the cores the loop leaves: on a GPU the host's cores shared by the writers, on
+    // the CPU one (the loop's threads have the rest).
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int compressThreads = choice.backend == Backend::cuda ? std::max(1, cores / writers) : 1;
     auto writeNow = [&](const CaseState& s) {
-        writeParticleTime(root, s, params, partition->showsSolids());
+        writeParticleTime(root, s, params, partition->showsSolids(), compressThreads);
         const std::lock_guard<std::mutex> one(seriesLock);
         partition->written(caseDir);
     };

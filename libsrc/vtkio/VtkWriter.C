@@ -1,30 +1,27 @@
 #include "vtkio/VtkWriter.H"
 
 #include "core/FatalError.H"
+#include "vtkio/InlineBinary.H"
 
 #include <vtkCallbackCommand.h>
-#include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
-#include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
-#include <vtkIntArray.h>
-#include <vtkTypeInt32Array.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <numeric>
+#include <thread>
 #include <set>
 
 namespace sph {
@@ -72,24 +69,6 @@ void checkSize(const std::string& path, const char* what, std::size_t actual, st
                          " values, expected " + std::to_string(expected));
 }
 
-// The arrays wrap the snapshot's own values (save = 1: VTK neither copies nor frees them; the snapshot outlives
-// the write): a copy of every array was most of sphMakeCase's memory peak at 16.6M particles (NOTES).
-Ptr<vtkDoubleArray> doubleArray(const char* name, int components, const std::vector<double>& values) {
-    auto array = Ptr<vtkDoubleArray>::New();
-    array->SetName(name);
-    array->SetNumberOfComponents(components);
-    array->SetArray(const_cast<double*>(values.data()), static_cast<vtkIdType>(values.size()), 1);
-    return array;
-}
-
-// vtkIntArray is written as XML type "Int32", which is what ParaView and readers expect for kind/id.
-Ptr<vtkIntArray> intArray(const char* name, const std::vector<int>& values) {
-    auto array = Ptr<vtkIntArray>::New();
-    array->SetName(name);
-    array->SetArray(const_cast<int*>(values.data()), static_cast<vtkIdType>(values.size()), 1);
-    return array;
-}
-
 // Renames the finished temporary onto its final name; the temporary is removed if that fails so no
 // stray ".tmp" is left next to the output.
 void commit(const std::string& tmp, const std::string& path) {
@@ -128,14 +107,14 @@ vtkDataArray* requiredArray(const std::string& path, vtkPointData* pd, const cha
 
 } // namespace
 
-void writeVtp(const std::string& path, const ParticleSnapshot& s) {
+void writeVtp(const std::string& path, const ParticleSnapshot& s, int threads) {
     const std::size_t n = s.size();
     checkSize(path, "position", s.position.size(), 3 * n);
     checkSize(path, "velocity", s.velocity.size(), 3 * n);
     checkSize(path, "density", s.density.size(), n);
     checkSize(path, "pressure", s.pressure.size(), n);
     checkSize(path, "id", s.id.size(), n);
-    // vtkPointData::AddArray silently replaces an array of the same name, so a clash would lose data.
+    // Two arrays of one name would leave a reader one of them.
     std::set<std::string> names(std::begin(standardArrays), std::end(standardArrays));
     for (const auto& [name, values] : s.extraScalars) {
         if (name.empty() || !names.insert(name).second)
@@ -143,54 +122,84 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s) {
                              "\" is empty or used twice");
         checkSize(path, name.c_str(), values.size(), n);
     }
-
-    auto points = Ptr<vtkPoints>::New();
-    points->SetData(doubleArray("Points", 3, s.position));
-
-    // Without cells ParaView's surface/points representations draw nothing for a polydata. One vertex a
-    // particle, in 32-bit offsets and connectivity where the count allows (half the bytes of VTK's default 64).
-    auto verts = Ptr<vtkCellArray>::New();
-    if (n < std::size_t(std::numeric_limits<int>::max())) {
-        auto offsets = Ptr<vtkTypeInt32Array>::New(), connectivity = Ptr<vtkTypeInt32Array>::New();
-        offsets->SetNumberOfValues(static_cast<vtkIdType>(n + 1));
-        connectivity->SetNumberOfValues(static_cast<vtkIdType>(n));
-        std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, 0);
-        std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, 0);
-        verts->SetData(offsets, connectivity);
-    } else {
-        verts->AllocateExact(static_cast<vtkIdType>(n), static_cast<vtkIdType>(n));
-        for (vtkIdType i = 0; i < static_cast<vtkIdType>(n); ++i) verts->InsertNextCell(1, &i);
-    }
-
-    auto poly = Ptr<vtkPolyData>::New();
-    poly->SetPoints(points);
-    poly->SetVerts(verts);
-    vtkPointData* pd = poly->GetPointData();
-    pd->AddArray(doubleArray("velocity", 3, s.velocity));
-    pd->AddArray(doubleArray("density", 1, s.density));
-    pd->AddArray(doubleArray("pressure", 1, s.pressure));
-    pd->AddArray(intArray("kind", s.kind));
-    pd->AddArray(intArray("id", s.id));
-    for (const auto& [name, values] : s.extraScalars) pd->AddArray(doubleArray(name.c_str(), 1, values));
-
-    // "TimeValue" is the field-data name VTK/ParaView use for a dataset's time, so a single .vtp
-    // opened without its .pvd still shows the right time.
-    const std::vector<double> time{s.time};
-    poly->GetFieldData()->AddArray(doubleArray("TimeValue", 1, time));
+    if (threads < 1) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     const std::string tmp = path + ".tmp";
-    auto writer = Ptr<vtkXMLPolyDataWriter>::New();
-    ErrorCatcher errors(writer);
-    writer->SetFileName(tmp.c_str());
-    writer->SetInputData(poly);
-    writer->SetDataModeToBinary();
-    writer->SetCompressorTypeToZLib();
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw FatalError(where(path, 0) + "cannot open " + tmp + " for writing");
     // zlib's fastest level: at 1.2M particles 0.64 s against 1.1-1.5 s at VTK's default (5), the file 4 % larger
     // (13.1 against 12.6 MB); level 9 took 12.9 s for 12.5 MB (this workstation, 2026-12-17, NOTES).
-    writer->SetCompressionLevel(1);
-    if (writer->Write() != 1 || errors.failed()) {
+    const int level = 1;
+    auto array = [&](const char* type, const std::string& name, int components, const void* data, std::size_t bytes,
+                     const char* indent, const std::string& count = "") {
+        out << indent << "<DataArray type=\"" << type << "\" Name=\"" << xmlEscaped(name) << "\"";
+        if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
+        out << count << " format=\"binary\">\n" << indent << "  ";
+        writeInlineCompressed(out, data, bytes, level, threads);
+        out << "\n" << indent << "</DataArray>\n";
+    };
+    auto doubles = [&](const std::string& name, int components, const std::vector<double>& v, const char* indent) {
+        array("Float64", name, components, v.data(), v.size() * sizeof(double), indent);
+    };
+    auto ints = [&](const std::string& name, const std::vector<int>& v, const char* indent) {
+        array("Int32", name, 1, v.data(), v.size() * sizeof(int), indent);
+    };
+    // One vertex a particle (without cells ParaView's surface and points representations draw nothing for a
+    // polydata), in 32-bit offsets and connectivity where the count allows; XML format 0.1 lists each cell's end.
+    const bool narrow = n < std::size_t(std::numeric_limits<std::int32_t>::max());
+    auto indices = [&](const char* name, std::size_t first) {
+        if (narrow) {
+            std::vector<std::int32_t> v(n);
+            std::iota(v.begin(), v.end(), static_cast<std::int32_t>(first));
+            array("Int32", name, 1, v.data(), n * sizeof(std::int32_t), "        ");
+        } else {
+            std::vector<std::int64_t> v(n);
+            std::iota(v.begin(), v.end(), static_cast<std::int64_t>(first));
+            array("Int64", name, 1, v.data(), n * sizeof(std::int64_t), "        ");
+        }
+    };
+
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" header_type=\"UInt32\" "
+           "compressor=\"vtkZLibDataCompressor\">\n"
+           "  <PolyData>\n"
+           "    <FieldData>\n";
+    // "TimeValue" is the field-data name VTK/ParaView use for a dataset's time, so a single .vtp opened without its
+    // .pvd still shows the right time.
+    array("Float64", "TimeValue", 1, &s.time, sizeof(double), "      ", " NumberOfTuples=\"1\"");
+    out << "    </FieldData>\n"
+        << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
+        << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+        << "      <PointData>\n";
+    doubles("velocity", 3, s.velocity, "        ");
+    doubles("density", 1, s.density, "        ");
+    doubles("pressure", 1, s.pressure, "        ");
+    ints("kind", s.kind, "        ");
+    ints("id", s.id, "        ");
+    for (const auto& [name, values] : s.extraScalars) doubles(name, 1, values, "        ");
+    out << "      </PointData>\n"
+           "      <CellData>\n"
+           "      </CellData>\n"
+           "      <Points>\n";
+    doubles("Points", 3, s.position, "        ");
+    out << "      </Points>\n"
+           "      <Verts>\n";
+    indices("connectivity", 0);
+    indices("offsets", 1);
+    out << "      </Verts>\n";
+    for (const char* cells : {"Lines", "Strips", "Polys"}) {
+        out << "      <" << cells << ">\n";
+        array("Int32", "connectivity", 1, nullptr, 0, "        ");
+        array("Int32", "offsets", 1, nullptr, 0, "        ");
+        out << "      </" << cells << ">\n";
+    }
+    out << "    </Piece>\n"
+           "  </PolyData>\n"
+           "</VTKFile>\n";
+    out.close();
+    if (!out) {
         std::remove(tmp.c_str());
-        throw FatalError(where(path, 0) + "cannot write VTK file" + errors.detail());
+        throw FatalError(where(path, 0) + "cannot write VTK file " + tmp);
     }
     commit(tmp, path);
 }

@@ -10,13 +10,14 @@
 
 namespace sph {
 
-// Writes s as a vtkPolyData: one vertex cell per particle (so ParaView draws the points), double
+// Writes s as VTK XML PolyData: one vertex cell per particle (so ParaView draws the points), double
 // positions, point arrays "velocity" (3 components), "density", "pressure", "kind" (Int32), "id"
 // (Int32) and one array per extraScalars entry, and the snapshot time as field data "TimeValue".
-// Inline binary with zlib compression, never appended mode: ParaView 5.11 on Debian 12 reads
-// appended-mode files as empty datasets. Written to path + ".tmp" and renamed onto path, so a crash
-// never leaves a half-written file. Throws FatalError naming path on inconsistent sizes or failure.
-void writeVtp(const std::string& path, const ParticleSnapshot& s);
+// Inline binary with zlib compression (vtkio/InlineBinary.H: each array's blocks compressed on up to `threads`
+// threads, 0: one a core), never appended mode: ParaView 5.11 on Debian 12 reads appended-mode files as empty
+// datasets. Written to path + ".tmp" and renamed onto path, so a crash never leaves a half-written file. Throws
+// FatalError naming path on inconsistent sizes or failure.
+void writeVtp(const std::string& path, const ParticleSnapshot& s, int threads = 0);
 
 // About the bytes writeVtp takes for this many particles of a moving flow (no extra scalars): the arrays whose
 // values vary (the dimension's components of position and velocity, density, pressure, id) in base64, as zlib

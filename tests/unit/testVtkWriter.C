@@ -16,6 +16,7 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -229,4 +230,36 @@ TEST_F(VtkWriterTest, ReadVtpRejectsFileWithoutPoints) {
     const std::string junk = file("junk.vtp");
     std::ofstream(junk) << "not a VTK file\n";
     EXPECT_THROW(sph::readVtp(junk), sph::FatalError);
+}
+
+// Arrays of many compressed blocks (32 KiB each, the last one partial), compressed on one thread and on three: the
+// same bytes either way, and VTK's reader gives back every value.
+TEST_F(VtkWriterTest, ArraysOfManyBlocksOnSeveralThreadsReadBackExactly) {
+    sph::ParticleSnapshot s;
+    s.dimension = 3;
+    s.time = 1.5;
+    const int n = 10007;
+    for (int i = 0; i < n; ++i) {
+        s.position.insert(s.position.end(), {std::sin(0.1 * i), std::cos(0.3 * i), 1e-3 * i});
+        s.velocity.insert(s.velocity.end(), {0.5 * std::sin(1.7 * i), -0.25 * i, 1.0 / (1 + i)});
+        s.density.push_back(1000.0 + std::sin(0.01 * i));
+        s.pressure.push_back(-10.0 + 1e-3 * i * i);
+        s.kind.push_back(i % 3);
+        s.id.push_back(7 * i + 1);
+    }
+    s.extraScalars.push_back({"freeSurface", std::vector<double>(n, 0.0)});
+    for (int i = 0; i < n; i += 5) s.extraScalars[0].second[i] = 1.0;
+    const std::string one = file("one.vtp"), three = file("three.vtp");
+    sph::writeVtp(one, s, 1);
+    sph::writeVtp(three, s, 3);
+    EXPECT_EQ(slurp(one), slurp(three));
+    const auto r = sph::readVtp(three);
+    EXPECT_EQ(r.time, s.time);
+    EXPECT_EQ(r.position, s.position);
+    EXPECT_EQ(r.velocity, s.velocity);
+    EXPECT_EQ(r.density, s.density);
+    EXPECT_EQ(r.pressure, s.pressure);
+    EXPECT_EQ(r.kind, s.kind);
+    EXPECT_EQ(r.id, s.id);
+    EXPECT_EQ(r.extraScalars, s.extraScalars);
 }
