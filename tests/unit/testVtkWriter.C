@@ -126,12 +126,8 @@ TEST_F(VtkWriterTest, FileIsInlineCompressedBinaryNotAppended) {
     EXPECT_NE(text.find("vtkZLibDataCompressor"), std::string::npos);
 }
 
-TEST_F(VtkWriterTest, ReadVtpRoundTripsEverything) {
-    const auto s = sample();
-    const std::string path = file("snap.vtp");
-    sph::writeVtp(path, s);
-    const auto r = sph::readVtp(path);
-    EXPECT_EQ(r.dimension, 2);
+// Every value of a snapshot read back, exactly.
+void expectSameValues(const sph::ParticleSnapshot& r, const sph::ParticleSnapshot& s) {
     EXPECT_EQ(r.time, s.time);
     EXPECT_EQ(r.position, s.position);
     EXPECT_EQ(r.velocity, s.velocity);
@@ -140,6 +136,15 @@ TEST_F(VtkWriterTest, ReadVtpRoundTripsEverything) {
     EXPECT_EQ(r.kind, s.kind);
     EXPECT_EQ(r.id, s.id);
     EXPECT_EQ(r.extraScalars, s.extraScalars);
+}
+
+TEST_F(VtkWriterTest, ReadVtpRoundTripsEverything) {
+    const auto s = sample();
+    const std::string path = file("snap.vtp");
+    sph::writeVtp(path, s);
+    const auto r = sph::readVtp(path);
+    EXPECT_EQ(r.dimension, 2);
+    expectSameValues(r, s);
 }
 
 TEST_F(VtkWriterTest, ReadVtpSetsDimensionThreeWhenAnyZIsNonZero) {
@@ -253,13 +258,5 @@ TEST_F(VtkWriterTest, ArraysOfManyBlocksOnSeveralThreadsReadBackExactly) {
     sph::writeVtp(one, s, 1);
     sph::writeVtp(three, s, 3);
     EXPECT_EQ(slurp(one), slurp(three));
-    const auto r = sph::readVtp(three);
-    EXPECT_EQ(r.time, s.time);
-    EXPECT_EQ(r.position, s.position);
-    EXPECT_EQ(r.velocity, s.velocity);
-    EXPECT_EQ(r.density, s.density);
-    EXPECT_EQ(r.pressure, s.pressure);
-    EXPECT_EQ(r.kind, s.kind);
-    EXPECT_EQ(r.id, s.id);
-    EXPECT_EQ(r.extraScalars, s.extraScalars);
+    expectSameValues(sph::readVtp(three), s);
 }
