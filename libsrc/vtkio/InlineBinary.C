@@ -73,14 +73,17 @@ void writeInlineCompressed(std::ostream& out, const void* data, std::size_t byte
     std::vector<std::vector<unsigned char>> compressed(blocks);
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
+    // Each thread compresses into its own scratch of the worst case and keeps the block's exact bytes: blocks of the
+    // worst case's capacity would hold as much as the array itself (a lattice compresses ten times).
     auto work = [&] {
+        std::vector<unsigned char> scratch(compressBound(static_cast<uLong>(blockBytes)));
         for (std::size_t b = next++; b < blocks && !failed; b = next++) {
             const std::size_t size = std::min(blockBytes, bytes - b * blockBytes);
-            uLongf length = compressBound(static_cast<uLong>(size));
-            compressed[b].resize(length);
-            if (compress2(compressed[b].data(), &length, source + b * blockBytes, static_cast<uLong>(size), level) != Z_OK)
+            uLongf length = static_cast<uLongf>(scratch.size());
+            if (compress2(scratch.data(), &length, source + b * blockBytes, static_cast<uLong>(size), level) != Z_OK)
                 failed = true;
-            compressed[b].resize(length);
+            else
+                compressed[b].assign(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(length));
         }
     };
     const int team = static_cast<int>(std::min<std::size_t>(std::max(1, threads), blocks));
