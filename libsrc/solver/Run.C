@@ -183,10 +183,10 @@ int runSolve(const SolveOptions& o) {
     std::vector<std::string> warnings = caseWarnings(params, control, state.time);
     for (const std::vector<std::string>* found : {&resources.warnings, &resources.problems})
         warnings.insert(warnings.end(), found->begin(), found->end());
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const int writers = o.parallel ? 1
                         : o.writers > 0 ? o.writers
-                                        : writersBeside(choice.backend, static_cast<int>(std::thread::hardware_concurrency()),
-                                                        hostAvailableBytes(), stateBytes(state));
+                                        : writersBeside(choice.backend, cores, hostAvailableBytes(), stateBytes(state));
     log << "Writes     : " << (o.parallel ? "in the loop (decomposed)" : "beside the loop, " + std::to_string(writers) + " at a time") << "\n";
     for (const std::string& warning : warnings) log << "--> SPH Warning : " << warning << "\n";
     log << "Start      : Time = " << start.name << " (" << start.name << "/" << stateFileName << ")\n\n"
@@ -233,7 +233,6 @@ int runSolve(const SolveOptions& o) {
     std::mutex seriesLock;
     // The .vtp's blocks compress on the cores the loop leaves: on a GPU the host's cores shared by the writers, on
     // the CPU one (the loop's threads have the rest).
-    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const int compressThreads = choice.backend == Backend::cuda ? std::max(1, cores / writers) : 1;
     auto writeNow = [&](const CaseState& s) {
         writeParticleTime(root, s, params, partition->showsSolids(), compressThreads);

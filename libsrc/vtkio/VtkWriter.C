@@ -147,55 +147,60 @@ void writeVtp(const std::string& path, const ParticleSnapshot& s, int threads) {
     // One vertex a particle (without cells ParaView's surface and points representations draw nothing for a
     // polydata), in 32-bit offsets and connectivity where the count allows; XML format 0.1 lists each cell's end.
     const bool narrow = n < std::size_t(std::numeric_limits<std::int32_t>::max());
+    auto indicesOf = [&](auto zero, const char* type, const char* name, std::size_t first) {
+        std::vector<decltype(zero)> v(n);
+        std::iota(v.begin(), v.end(), static_cast<decltype(zero)>(first));
+        array(type, name, 1, v.data(), n * sizeof(zero), "        ");
+    };
     auto indices = [&](const char* name, std::size_t first) {
-        if (narrow) {
-            std::vector<std::int32_t> v(n);
-            std::iota(v.begin(), v.end(), static_cast<std::int32_t>(first));
-            array("Int32", name, 1, v.data(), n * sizeof(std::int32_t), "        ");
-        } else {
-            std::vector<std::int64_t> v(n);
-            std::iota(v.begin(), v.end(), static_cast<std::int64_t>(first));
-            array("Int64", name, 1, v.data(), n * sizeof(std::int64_t), "        ");
-        }
+        if (narrow) indicesOf(std::int32_t{0}, "Int32", name, first);
+        else indicesOf(std::int64_t{0}, "Int64", name, first);
     };
 
-    out << "<?xml version=\"1.0\"?>\n"
-           "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" header_type=\"UInt32\" "
-           "compressor=\"vtkZLibDataCompressor\">\n"
-           "  <PolyData>\n"
-           "    <FieldData>\n";
-    // "TimeValue" is the field-data name VTK/ParaView use for a dataset's time, so a single .vtp opened without its
-    // .pvd still shows the right time.
-    array("Float64", "TimeValue", 1, &s.time, sizeof(double), "      ", " NumberOfTuples=\"1\"");
-    out << "    </FieldData>\n"
-        << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
-        << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-        << "      <PointData>\n";
-    doubles("velocity", 3, s.velocity, "        ");
-    doubles("density", 1, s.density, "        ");
-    doubles("pressure", 1, s.pressure, "        ");
-    ints("kind", s.kind, "        ");
-    ints("id", s.id, "        ");
-    for (const auto& [name, values] : s.extraScalars) doubles(name, 1, values, "        ");
-    out << "      </PointData>\n"
-           "      <CellData>\n"
-           "      </CellData>\n"
-           "      <Points>\n";
-    doubles("Points", 3, s.position, "        ");
-    out << "      </Points>\n"
-           "      <Verts>\n";
-    indices("connectivity", 0);
-    indices("offsets", 1);
-    out << "      </Verts>\n";
-    for (const char* cells : {"Lines", "Strips", "Polys"}) {
-        out << "      <" << cells << ">\n";
-        array("Int32", "connectivity", 1, nullptr, 0, "        ");
-        array("Int32", "offsets", 1, nullptr, 0, "        ");
-        out << "      </" << cells << ">\n";
+    // A failure part way (zlib's) leaves no temporary behind and names the file.
+    try {
+        out << "<?xml version=\"1.0\"?>\n"
+               "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" header_type=\"UInt32\" "
+               "compressor=\"vtkZLibDataCompressor\">\n"
+               "  <PolyData>\n"
+               "    <FieldData>\n";
+        // "TimeValue" is the field-data name VTK/ParaView use for a dataset's time, so a single .vtp opened
+        // without its .pvd still shows the right time.
+        array("Float64", "TimeValue", 1, &s.time, sizeof(double), "      ", " NumberOfTuples=\"1\"");
+        out << "    </FieldData>\n"
+            << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
+            << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+            << "      <PointData>\n";
+        doubles("velocity", 3, s.velocity, "        ");
+        doubles("density", 1, s.density, "        ");
+        doubles("pressure", 1, s.pressure, "        ");
+        ints("kind", s.kind, "        ");
+        ints("id", s.id, "        ");
+        for (const auto& [name, values] : s.extraScalars) doubles(name, 1, values, "        ");
+        out << "      </PointData>\n"
+               "      <CellData>\n"
+               "      </CellData>\n"
+               "      <Points>\n";
+        doubles("Points", 3, s.position, "        ");
+        out << "      </Points>\n"
+               "      <Verts>\n";
+        indices("connectivity", 0);
+        indices("offsets", 1);
+        out << "      </Verts>\n";
+        for (const char* cells : {"Lines", "Strips", "Polys"}) {
+            out << "      <" << cells << ">\n";
+            array("Int32", "connectivity", 1, nullptr, 0, "        ");
+            array("Int32", "offsets", 1, nullptr, 0, "        ");
+            out << "      </" << cells << ">\n";
+        }
+        out << "    </Piece>\n"
+               "  </PolyData>\n"
+               "</VTKFile>\n";
+    } catch (const FatalError& e) {
+        out.close();
+        std::remove(tmp.c_str());
+        throw FatalError(where(path, 0) + "cannot write VTK file: " + e.what());
     }
-    out << "    </Piece>\n"
-           "  </PolyData>\n"
-           "</VTKFile>\n";
     out.close();
     if (!out) {
         std::remove(tmp.c_str());
